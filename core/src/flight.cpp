@@ -14,8 +14,12 @@
 // so a steady spin, the copter's dominant motion, is integrated exactly however long the step.
 // The step adapts: with k5 the rate at the step's end (the next step's k1, so it is free),
 //   y3 = y_n + h (k1/6 + k2/3 + k3/3 + k5/6)
-// is third order, and |y4 - y3| = h/6 |k4 - k5| estimates the local error. A smooth flight
-// takes the largest step; a tumbling body (its wobble as fast as its spin) takes short ones.
+// is third order, and |y4 - y3| = h/6 |k4 - k5| estimates the local error; for q, k5 is the
+// end's angular velocity carried into the step's chart, dexp^-1_Theta(omega_n+1), as the
+// stages' rates are. A smooth flight takes the largest step; a tumbling body (its wobble as
+// fast as its spin) takes short ones. The trajectory is sampled between steps by the cubic
+// Hermite through both ends of a step (k1 and k5 are the end slopes; q through theta), so
+// the sample spacing never shortens a step.
 // The flight ends when the lowest point of the copter reaches the ground, at the time limit,
 // or when the spin about the stick has decayed below a share of the launch spin, where the
 // model's premise of dominant rotation no longer holds (paper 8). It has failed once the stick
@@ -81,8 +85,9 @@ class Dynamics {
             Eigen::Vector3d::Zero()};
   }
 
-  // one RK4 step from s with k1 = rate(s) given; `k4` receives the last stage's rate
-  State step(const State& s, const Offset& k1, double h, Offset* k4_out) const {
+  // one RK4 step from s with k1 = rate(s) given; `k4` receives the last stage's rate and
+  // `theta` the step's rotation vector
+  State step(const State& s, const Offset& k1, double h, Offset* k4_out, Eigen::Vector3d* theta) const {
     const auto scaled = [](const Offset& k, double f) {
       return Offset{f * k.dx, f * k.dv, f * k.theta, f * k.dL};
     };
@@ -93,7 +98,8 @@ class Dynamics {
     next.x = s.x + h / 6 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
     next.v = s.v + h / 6 * (k1.dv + 2 * k2.dv + 2 * k3.dv + k4.dv);
     next.L = s.L + h / 6 * (k1.dL + 2 * k2.dL + 2 * k3.dL + k4.dL);
-    next.q = (rotation_exp(h / 6 * (k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta)) * s.q).normalized();
+    *theta = h / 6 * (k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta);
+    next.q = (rotation_exp(*theta) * s.q).normalized();
     *k4_out = k4;
     return next;
   }
@@ -104,12 +110,66 @@ class Dynamics {
   const SimulationSettings& settings_;
 };
 
-// h/6 |k4 - k5| in units where 1 is a metre, a metre per second, a radian or |L| at launch
-double local_error(const Offset& k4, const Offset& k5, double h, double momentum_scale) {
+// h/6 |k4 - k5| in units where 1 is a metre, a metre per second, a radian or |L| at launch;
+// k5_theta is the end's rotation rate in the step's chart
+double local_error(const Offset& k4, const Offset& k5, const Eigen::Vector3d& k5_theta, double h,
+                   double momentum_scale) {
   const double e = std::max({(k4.dx - k5.dx).norm(), (k4.dv - k5.dv).norm(),
-                             (k4.theta - k5.theta).norm(), (k4.dL - k5.dL).norm() / momentum_scale});
+                             (k4.theta - k5_theta).norm(), (k4.dL - k5.dL).norm() / momentum_scale});
   return h / 6 * e;
 }
+
+// the cubic Hermite at u in [0, 1] through a (slope da) and b (slope db) over a step of h
+template <typename T>
+T hermite(const T& a, const T& da, const T& b, const T& db, double h, double u) {
+  const double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * a + ((u3 - 2 * u2 + u) * h) * da + (-2 * u3 + 3 * u2) * b +
+         ((u3 - u2) * h) * db;
+}
+
+// one accepted step, for sampling inside it
+struct StepSpan {
+  double t0, h;
+  const State* start;
+  const State* end;
+  const Offset* k1;  // rate at the start
+  const Offset* k5;  // rate at the end
+  Eigen::Vector3d theta, k5_theta;  // rotation over the step, end rate in the step's chart
+
+  State at(double t) const {
+    const double u = std::clamp((t - t0) / h, 0.0, 1.0);
+    State s;
+    s.x = hermite(start->x, k1->dx, end->x, k5->dx, h, u);
+    s.v = hermite(start->v, k1->dv, end->v, k5->dv, h, u);
+    s.L = hermite(start->L, k1->dL, end->L, k5->dL, h, u);
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    s.q = (rotation_exp(hermite(zero, k1->theta, theta, k5_theta, h, u)) * start->q).normalized();
+    return s;
+  }
+
+  // the highest point of the height's Hermite cubic over the step: its ends or a stationary
+  // point inside, so the peak does not depend on where the steps and samples fall
+  double peak_height_m() const {
+    const double a = start->x.y(), b = end->x.y(), da = h * k1->dx.y(), db = h * k5->dx.y();
+    // d/du of the cubic: 3 c3 u^2 + 2 c2 u + da with c3 = 2a + da - 2b + db, c2 = 3(b - a) - 2da - db
+    const double c3 = 2 * a + da - 2 * b + db, c2 = 3 * (b - a) - 2 * da - db;
+    double peak = std::max(a, b);
+    const auto consider = [&](double u) {
+      if (u > 0.0 && u < 1.0) peak = std::max(peak, ((c3 * u + c2) * u + da) * u + a);
+    };
+    if (std::abs(c3) < 1e-300) {
+      if (c2 != 0.0) consider(-da / (2 * c2));
+    } else {
+      const double disc = c2 * c2 - 3 * c3 * da;
+      if (disc >= 0.0) {
+        const double r = std::sqrt(disc);
+        consider((-c2 + r) / (3 * c3));
+        consider((-c2 - r) / (3 * c3));
+      }
+    }
+    return peak;
+  }
+};
 
 FlightSample sample_of(const FlightModel& model, const State& s, double t) {
   FlightSample out;
@@ -196,7 +256,7 @@ Flight simulate(const FlightModel& model, const CoefficientTable& coefficients,
   constexpr int kMaxSteps = 200000;        // ~1 s of computing at worst
   const Dynamics dynamics(model, coefficients, settings);
   const double max_step = std::max(kMinStep_s, settings.dt_s);
-  const double interval = std::max(max_step, settings.sample_interval_s);
+  const double interval = std::max(kMinStep_s, settings.sample_interval_s);
 
   State s;
   s.x = launch.position_m;
@@ -215,15 +275,22 @@ Flight simulate(const FlightModel& model, const CoefficientTable& coefficients,
   double lowest = lowest_point_m(model, s);
   flight.end_reason = "time limit";
 
-  double t = 0.0, h = max_step;
+  // the samples at multiples of the interval inside (t0, t_end) of a step, then the end
   long sample_index = 1;
+  const auto sample_until = [&](const StepSpan& span, double t_end) {
+    for (; sample_index * interval < t_end - 1e-12; ++sample_index) {
+      const double ts = sample_index * interval;
+      flight.samples.push_back(sample_of(model, span.at(ts), ts));
+    }
+  };
+
+  double t = 0.0, h = max_step;
   Offset k1 = dynamics.rate(s, Dynamics::zero());
   while (t < settings.duration_s - 1e-12) {
-    // land exactly on the next sample time, never past the time limit
-    const double next_sample = std::min(sample_index * interval, settings.duration_s);
-    const double step = std::min(h, next_sample - t);
+    const double step = std::min(h, settings.duration_s - t);  // never past the time limit
     Offset k4;
-    const State next = dynamics.step(s, k1, step, &k4);
+    Eigen::Vector3d theta;
+    const State next = dynamics.step(s, k1, step, &k4, &theta);
     if (!finite(next)) {
       if (step > kMinStep_s) {
         h = step / 4;
@@ -233,52 +300,57 @@ Flight simulate(const FlightModel& model, const CoefficientTable& coefficients,
       break;
     }
     const Offset k5 = dynamics.rate(next, Dynamics::zero());
-    const double error = local_error(k4, k5, step, momentum_scale);
+    const Eigen::Vector3d k5_theta = dexp_inverse(theta, k5.theta);
+    const double error = local_error(k4, k5, k5_theta, step, momentum_scale);
     if (error > settings.tolerance && step > kMinStep_s) {
       h = std::max(kMinStep_s, step * std::max(0.2, 0.9 * std::pow(settings.tolerance / error, 0.25)));
       ++flight.rejected_steps;
       continue;  // rejected: retry from s with the same k1
     }
-    // grow the step after an easy one; a step cut short by a sample time keeps the old size
-    const double grown = step * std::min(2.0, 0.9 * std::pow(settings.tolerance / std::max(error, 1e-300), 0.25));
-    h = std::min(max_step, step < h ? std::max(h, grown) : grown);
+    // grow the step after an easy one; a last step cut short by the time limit ends the loop
+    h = std::min(max_step, step * std::min(2.0, 0.9 * std::pow(settings.tolerance / std::max(error, 1e-300), 0.25)));
 
     ++flight.steps;
     if (next.v.norm() > kMaxSpeed_m_s || flight.steps > kMaxSteps) {
       flight.end_reason = "diverged";
       break;
     }
+    const StepSpan span{t, step, &s, &next, &k1, &k5, theta, k5_theta};
     const double t0 = t;
-    t = step == next_sample - t ? next_sample : t + step;
+    t = step == settings.duration_s - t ? settings.duration_s : t + step;
     const FlightSample previous = current;
     current = sample_of(model, next, t);
-    flight.max_height_m = std::max(flight.max_height_m, next.x.y());
+    flight.max_height_m = std::max(flight.max_height_m, span.peak_height_m());
     if (!flight.failed && current.tilt_rad > kFailureTilt_rad) {
       flight.failed = true;
       flight.failure_time_s =
           crossing_time(t0, step, previous.tilt_rad, current.tilt_rad, kFailureTilt_rad);
     }
     const double next_lowest = lowest_point_m(model, next);
-    s = next;
-    k1 = k5;
     const bool landed = settings.stop_at_ground && next_lowest <= 0.0;
     const bool decayed = std::abs(current.spin_rad_s) < settings.min_spin_fraction * launch_spin;
-    const bool at_sample = t == next_sample;
-    if (at_sample) ++sample_index;
-    if (landed || decayed || at_sample) flight.samples.push_back(current);
     if (landed) {
       flight.landed = true;
       flight.end_reason = "landed";
       // the lowest point falls at about the centre of mass's vertical speed
       flight.flight_time_s = touchdown_time(t0, step, lowest, previous.velocity_m_s.y(), next_lowest,
                                             next.v.y());
+      sample_until(span, flight.flight_time_s);
+      flight.samples.push_back(sample_of(model, span.at(flight.flight_time_s), flight.flight_time_s));
       return flight;
+    }
+    sample_until(span, t);
+    if (decayed || t == settings.duration_s || sample_index * interval <= t + 1e-12) {
+      flight.samples.push_back(current);
+      if (sample_index * interval <= t + 1e-12) ++sample_index;
     }
     if (decayed) {
       flight.end_reason = "spin decayed";
       flight.flight_time_s = t;
       return flight;
     }
+    s = next;
+    k1 = k5;
     lowest = next_lowest;
   }
   flight.flight_time_s = t;
