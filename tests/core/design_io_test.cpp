@@ -88,10 +88,10 @@ TEST(DesignIoTest, ReadsMillimetresAndDegreesIntoSi) {
   EXPECT_NEAR(d.wing_height_m, 0.185, kUnitTol * 0.185);
   ASSERT_EQ(d.wings.size(), 2u);
   ASSERT_EQ(d.wings[1].outline_m.size(), 5u);
-  EXPECT_NEAR(d.wings[1].outline_m[1].x(), 0.080, kUnitTol * 0.08);
-  EXPECT_NEAR(d.wings[1].outline_m[1].y(), -0.012, kUnitTol * 0.012);
+  EXPECT_NEAR(d.wings[1].outline_m[1].x(), 0.105, kUnitTol * 0.105);
+  EXPECT_NEAR(d.wings[1].outline_m[1].y(), -0.017, kUnitTol * 0.017);
   EXPECT_NEAR(d.wings[1].mounting_direction_rad, kPi, kUnitTol * kPi);
-  EXPECT_NEAR(d.wings[1].mounting_angle_rad, 20.0 * kPi / 180.0, kUnitTol);
+  EXPECT_NEAR(d.wings[1].mounting_angle_rad, 7.0 * kPi / 180.0, kUnitTol);
   EXPECT_EQ(d.wings[1].scale, 1.0);
 }
 
@@ -260,11 +260,11 @@ TEST(DesignIoTest, RejectsMissingAndNonNumericFields) {
 
 TEST(DesignIoTest, RejectsNanInfinityAndHugeNumbers) {
   std::string text = classic().dump(2);
-  const auto at = text.find("\"mounting_angle_deg\": 20");
+  const auto at = text.find("\"mounting_angle_deg\": 7");
   ASSERT_NE(at, std::string::npos);
   for (const char* literal : {"NaN", "Infinity", "-Infinity", "nan"}) {
     std::string bad = text;
-    bad.replace(at, std::strlen("\"mounting_angle_deg\": 20"),
+    bad.replace(at, std::strlen("\"mounting_angle_deg\": 7"),
                 std::string("\"mounting_angle_deg\": ") + literal);
     const std::string message = rejection(bad);
     EXPECT_EQ(message.rfind("json: ", 0), 0u) << message;
@@ -272,7 +272,7 @@ TEST(DesignIoTest, RejectsNanInfinityAndHugeNumbers) {
     EXPECT_NE(message.find("column "), std::string::npos) << message;
   }
   std::string overflow = text;
-  overflow.replace(at, std::strlen("\"mounting_angle_deg\": 20"), "\"mounting_angle_deg\": 1e400");
+  overflow.replace(at, std::strlen("\"mounting_angle_deg\": 7"), "\"mounting_angle_deg\": 1e400");
   EXPECT_NE(rejection(overflow).find("1e400"), std::string::npos) << rejection(overflow);
 
   Json j = classic();

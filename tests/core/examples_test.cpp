@@ -9,6 +9,8 @@ namespace {
 
 constexpr double kLaunchHeight_m = 1.5;
 constexpr double kClimb_m = 0.05;  // "climbs": the peak is at least this far above the launch
+constexpr double kAloft_s = 1.0;    // every good example spins and flies at least this long
+constexpr double kClassicAloft_s = 2.0;  // issue 2: the classic design "stays aloft for seconds"
 
 Flight fly(const std::string& stem) {
   static const CoefficientTable table(default_aero_model());
@@ -20,8 +22,17 @@ TEST(ExamplesTest, GoodDesignsClimbAndStayUp) {
     const Flight f = fly(stem);
     EXPECT_GT(f.max_height_m, kLaunchHeight_m + kClimb_m) << stem;
     EXPECT_FALSE(f.failed) << stem << " tilted past 30 degrees at " << f.failure_time_s << " s";
-    EXPECT_GT(f.flight_time_s, 0.5) << stem;
+    EXPECT_GT(f.flight_time_s, kAloft_s) << stem;
   }
+}
+
+// Its spin, not its height, ends the flight: ~2 s at 7 degrees (the energy stored in the spin of
+// a 3 g foam-board copter at 160 rad/s is about 0.09 J; revolving-plate drag spends it)
+TEST(ExamplesTest, ClassicClimbsAndStaysAloftForSeconds) {
+  const Flight f = fly("classic-two-blade");
+  EXPECT_GT(f.max_height_m, kLaunchHeight_m + 10 * kClimb_m);
+  EXPECT_FALSE(f.failed);
+  EXPECT_GT(f.flight_time_s, kClassicAloft_s);
 }
 
 TEST(ExamplesTest, ZeroMountingAngleDoesNotClimb) {

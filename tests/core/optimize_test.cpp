@@ -24,8 +24,11 @@ constexpr double kCenterTol_m = 0.0005;               // issue 4: COM within 0.5
 constexpr double kAxisTol_rad = deg_to_rad(1.0);      // issue 4: stick within 1 degree of I_a or I_c
 constexpr double kStableFor_s = 3.0;                  // issue 4: no failure for 3 s
 constexpr double kFormulaTol = 1e-12;                 // relative, the same arithmetic
-// the classic design already flies: bounds on how far the optimiser may move it
-constexpr double kClassicAngleChange_rad = deg_to_rad(6.0);
+// the classic design already flies: bounds on how far the optimiser may move it. The paper's
+// flight-quality weights (eq. 15: w_up 5.3, w_drag 6000) value thrust over drag torque, so the
+// 7-degree classic is steepened to about 13 degrees (it climbs 24 cm higher but spins down
+// sooner); 6 degrees was the bound for the old 20-degree classic, which moved 3.8 degrees.
+constexpr double kClassicAngleChange_rad = deg_to_rad(7.0);
 constexpr double kClassicDirectionChange_rad = deg_to_rad(1.0);
 constexpr double kClassicLengthChange = 0.05;          // relative
 constexpr double kClassicScaleChange = 1e-6;
