@@ -26,8 +26,9 @@ double small_atan(double u) {
 
 }  // namespace
 
-// atan2 with x >= 0 (libm's is the costliest call of the inner loop): reduce y/x to [0, 1] by
-// swapping, then to |u| <= tan(pi/12) by atan(t) = pi/6 + atan((sqrt(3) t - 1) / (t + sqrt(3)))
+// atan2 with x >= 0 (libm's is the costliest call of the inner loop): reduce the ratio to
+// t = p/q in [0, 1] by swapping, then to |u| <= tan(pi/12) by
+// atan(t) = pi/6 + atan((sqrt(3) p - q) / (p + sqrt(3) q)): one division either way
 double angle_of_attack_rad(double normal_speed, double tangential_speed) {
   constexpr double kSqrt3 = 1.7320508075688772;
   constexpr double kTan15 = 0.2679491924311227;
@@ -36,8 +37,8 @@ double angle_of_attack_rad(double normal_speed, double tangential_speed) {
   const double x = tangential_speed;
   if (ay == 0.0 && x == 0.0) return 0.0;
   const bool steep = ay > x;
-  const double t = steep ? x / ay : ay / x;
-  double angle = t > kTan15 ? kPi / 6 + small_atan((kSqrt3 * t - 1.0) / (t + kSqrt3)) : small_atan(t);
+  const double p = steep ? x : ay, q = steep ? ay : x;
+  double angle = p > kTan15 * q ? kPi / 6 + small_atan((kSqrt3 * p - q) / (p + kSqrt3 * q)) : small_atan(p / q);
   if (steep) angle = kPi / 2 - angle;
   return std::copysign(angle, y);
 }
