@@ -2,14 +2,12 @@
 // build its flight model and fly half a second from the paper's launch. A design that reads
 // must give a finite flight.
 #include <cmath>
-#include <cstddef>
-#include <cstdint>
 #include <cstdlib>
 #include <string>
 
-#include "bamboo/error.h"
 #include "bamboo/flight.h"
 #include "bamboo/io.h"
+#include "fuzz_input.h"
 
 namespace {
 
@@ -25,17 +23,14 @@ bool finite(const bamboo::FlightSample& s) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const bamboo::CoefficientTable table(bamboo::default_aero_model());
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  bamboo::Design design;
-  try {
-    design = bamboo::read_design_json(text);
-  } catch (const bamboo::InputError&) {
-    return 0;
-  }
+  const auto design = bamboo::fuzz::read_or_refuse(data, size, [](const std::string& text) {
+    return bamboo::read_design_json(text);
+  });
+  if (!design) return 0;
   bamboo::SimulationSettings settings;
   settings.duration_s = 0.5;
   const bamboo::Flight flight = bamboo::simulate(
-      bamboo::make_flight_model(design, kElementsPerWing), table, bamboo::paper_launch(), settings);
+      bamboo::make_flight_model(*design, kElementsPerWing), table, bamboo::paper_launch(), settings);
   if (flight.samples.empty()) std::abort();
   for (const bamboo::FlightSample& s : flight.samples) {
     if (!finite(s)) std::abort();
