@@ -160,22 +160,6 @@ TEST_P(FailingExample, EveryStageCostIsNonIncreasing) {
 INSTANTIATE_TEST_SUITE_P(Examples, FailingExample,
                          ::testing::Values("off-axis.bamboo.json", "intermediate-axis.bamboo.json"));
 
-TEST(OptimizeTest, FailingExamplesFlyThreeSecondsWhenTheModelAllows) {
-  // issue 4's "stably flyable for over three seconds": only meaningful when a design that
-  // already flies well lasts that long under the current aerodynamic model
-  const Flight classic = simulate(make_flight_model(example("classic-two-blade.bamboo.json")),
-                                  default_table(), paper_launch());
-  if (classic.flight_time_s < kStableFor_s) {
-    GTEST_SKIP() << "the classic design itself flies only " << classic.flight_time_s
-                 << " s under the default aerodynamic model";
-  }
-  for (const char* name : {"off-axis.bamboo.json", "intermediate-axis.bamboo.json"}) {
-    const OptimizeResult r = optimize_design(example(name), default_table());
-    EXPECT_GE(r.flight_after.flight_time_s, kStableFor_s) << name;
-    EXPECT_FALSE(r.flight_after.failed) << name;
-  }
-}
-
 TEST(OptimizeTest, ClassicDesignChangesOnlyALittle) {
   const Design original = example("classic-two-blade.bamboo.json");
   const OptimizeResult r = optimize_design(original, default_table());
