@@ -64,13 +64,22 @@ Json misfit_table(const std::vector<RecordedFlight>& flights, const std::vector<
 }
 
 int run(const Args& args) {
-  args.allow_only({"centers", "aero", "threads"});
+  args.allow_only({"centers", "aero", "threads", "prior", "from-zero"});
   const std::string path = args.input("FLIGHTS");
   const std::string out_path = args.has("o") ? args.text("o") : args.text("output", "");
   if (out_path.empty()) throw InputError("-o: missing (the *.aero.json file to write)");
   FitOptions options;
   options.centers = integer_within(args, "centers", options.centers, 1, 64);
   options.threads = integer_within(args, "threads", 0, 0, 256);
+  options.correct_prior = !args.has("from-zero");
+  if (args.has("prior")) {
+    if (!options.correct_prior) throw InputError("--prior: not with --from-zero");
+    // load_aero reads --aero; the prior is read the same way, errors naming its file
+    options.prior = load_aero(Args({}, {{"aero", args.text("prior")}}));
+    if (options.prior.kind != AeroModel::Kind::RevolvingPlate) {
+      throw InputError(args.text("prior") + ": model: the prior must be \"revolving-plate\"");
+    }
+  }
   const AeroModel before_model = load_aero(args);
   const FlightSet set = read_flights_file(path);
   const std::vector<RecordedFlight> training = flights_with_role(set, FlightRole::Training);
@@ -95,8 +104,11 @@ int run(const Args& args) {
   model.source = "Fitted by `bamboo fit` (paper 5.3) to the " + std::to_string(training.size()) +
                  " training flights of " + path + (set.synthetic ? " (SYNTHETIC data)" : "") +
                  "; training misfit (eq. 7) " + std::to_string(last.training_misfit) +
-                 ". Valid over the Reynolds range of the data; outside the angles of attack the data "
-                 "cover, the Gaussian centres fade to zero.";
+                 (model.rbf_on_plate
+                      ? ". The centres are a correction to the revolving-plate prior (" + options.prior.name +
+                            "); away from the (alpha, Re) the data cover they fade and the prior remains."
+                      : ". Valid over the Reynolds range of the data; outside the angles of attack the data "
+                        "cover, the Gaussian centres fade to zero.");
   {
     std::ofstream file(out_path, std::ios::binary);
     file << write_aero_json(model) << '\n';
@@ -142,11 +154,12 @@ int run(const Args& args) {
 
 const Registration kFit{
     {"fit",
-     "fit FLIGHTS -o OUT.aero.json [--centers 8] [--aero F] [--threads N]",
+     "fit FLIGHTS -o OUT.aero.json [--centers 8] [--aero F] [--prior F | --from-zero] [--threads N]",
      "Fits the aerodynamic coefficients (paper 5.3: greedy RBF centres, COBYLA) to the training flights "
-     "of a *.flights.json or .csv file; prints each flight's misfit under --aero F (default: the shipped "
-     "model) and under the fit. Ctrl-C writes the best fit so far.",
-     {},
+     "of a *.flights.json or .csv file, as a correction on a revolving-plate prior (--prior F, default: "
+     "the shipped model) or from zero as the paper does (--from-zero); prints each flight's misfit under "
+     "--aero F (default: the shipped model) and under the fit. Ctrl-C writes the best fit so far.",
+     {"from-zero"},
      run}};
 
 }  // namespace

@@ -4,6 +4,8 @@
 // rbf (paper 5.1):  c_d = sum_k wd_k (phi(r_k) + phi(r_k')),  c_l = sum_k wl_k (phi(r_k) - phi(r_k'))
 //                   phi(r) = exp(-r^2),  r_k^2 = (A (a - a_k))^2 + (B (Re - Re_k))^2,
 //                   r_k' the same with -a_k (the ghost centre)
+// rbf on a plate prior: c = plate(a, Re) + rbf(a, Re), with c_d = max(0, .): drag never pushes
+//                   a wing forward, whatever the correction
 // Both are evaluated at |a| and the sign is put on c_l afterwards, so c_d is exactly even
 // and c_l exactly odd in floating point, in `evaluate` and in the table alike.
 #include "bamboo/aero.h"
@@ -79,6 +81,11 @@ AeroCoefficients evaluate(const AeroModel& model, double alpha_rad, double reyno
   const double re = clamp_reynolds(model, reynolds);
   AeroCoefficients c = model.kind == AeroModel::Kind::Rbf ? rbf_at(model.rbf, a, re)
                                                           : plate_at(model.plate, a, re);
+  if (model.kind == AeroModel::Kind::Rbf && model.rbf_on_plate) {
+    const AeroCoefficients prior = plate_at(model.plate, a, re);
+    c.cd = std::max(0.0, c.cd + prior.cd);
+    c.cl += prior.cl;
+  }
   c.cl = std::copysign(1.0, alpha) * c.cl;
   return c;
 }
@@ -124,6 +131,11 @@ std::vector<AeroCoefficients> sample_rbf(const AeroModel& model, int na, int nr)
         c.cd += cd_alpha[i * count + k] * factor_re[j * count + k];
         c.cl += cl_alpha[i * count + k] * factor_re[j * count + k];
       }
+      if (model.rbf_on_plate) {
+        const AeroCoefficients prior = plate_at(model.plate, alpha_node(i, na), reynolds_node(model, j, nr));
+        c.cd = std::max(0.0, c.cd + prior.cd);
+        c.cl += prior.cl;
+      }
     }
   }
   return grid;
@@ -168,6 +180,16 @@ Errors coarse_errors(const std::vector<AeroCoefficients>& fine, int na, int nr) 
 
 }  // namespace
 
+CoefficientTable::CoefficientTable(const AeroModel& model, int alpha_intervals, int reynolds_intervals)
+    : model_(model) {
+  constexpr int kMaxIntervals = 1022;  // (1022 + 1)^2 nodes stay within kMaxTableNodes
+  const int na = std::clamp(2 * ((alpha_intervals + 1) / 2), 2, kMaxIntervals);
+  const int nr = std::clamp(2 * ((reynolds_intervals + 1) / 2), 2, kMaxIntervals);
+  grid_ = sample(model_, na, nr);
+  const Errors coarse = coarse_errors(grid_, na, nr);
+  set_grid(na, nr, 0.25 * (coarse.alpha + coarse.reynolds));
+}
+
 CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
   // each direction gets an eighth of the tolerance; interpolation error scales as step^2
   const double budget = 0.125 * kCoefficientTableTol;
@@ -195,6 +217,10 @@ CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
     na = na_next;
     nr = nr_next;
   }
+  set_grid(na, nr, error.alpha + error.reynolds);
+}
+
+void CoefficientTable::set_grid(int na, int nr, double error_estimate) {
   alpha_count_ = na + 1;
   reynolds_count_ = nr + 1;
   alpha_step_inv_ = na / kHalfPi;
@@ -202,7 +228,7 @@ CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
   reynolds_min_ = model_.reynolds_min;
   reynolds_step_inv_ = nr / (model_.reynolds_max - model_.reynolds_min);
   reynolds_last_ = nr;
-  error_estimate_ = error.alpha + error.reynolds;
+  error_estimate_ = error_estimate;
 }
 
 }  // namespace bamboo

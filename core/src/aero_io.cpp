@@ -95,13 +95,27 @@ void read_reynolds_range(const Json& root, AeroModel& model) {
   }
 }
 
-RevolvingPlateModel read_plate(const Json& root) {
-  const Json& p = object_member(root, "parameters", "parameters");
+// `prefix` is the path of the object holding "parameters" ("" at the top level)
+RevolvingPlateModel read_plate(const Json& root, const std::string& prefix = "") {
+  const std::string path = prefix + "parameters";
+  const Json& p = object_member(root, "parameters", path);
   RevolvingPlateModel plate;
-  plate.cl_max = number_member(p, "cl_max", "parameters.cl_max", kCoefficient);
-  plate.cd_normal = number_member(p, "cd_normal", "parameters.cd_normal", kCoefficient);
-  plate.friction = number_member(p, "friction", "parameters.friction", kCoefficient);
+  plate.cl_max = number_member(p, "cl_max", path + ".cl_max", kCoefficient);
+  plate.cd_normal = number_member(p, "cd_normal", path + ".cd_normal", kCoefficient);
+  plate.friction = number_member(p, "friction", path + ".friction", kCoefficient);
   return plate;
+}
+
+// the optional "prior" of an rbf file: {"model": "revolving-plate", "parameters": {...}}
+void read_prior(const Json& root, AeroModel& model) {
+  if (!root.contains("prior")) return;
+  const Json& prior = object_member(root, "prior", "prior");
+  const Json& kind = member(prior, "model", "prior.model");
+  if (!kind.is_string() || kind.get<std::string>() != kPlateKind) {
+    throw InputError(std::string("prior.model: expected \"") + kPlateKind + "\"");
+  }
+  model.plate = read_plate(prior, "prior.");
+  model.rbf_on_plate = true;
 }
 
 RbfModel read_rbf(const Json& root) {
@@ -163,6 +177,7 @@ AeroModel read_aero_json(const std::string& text) {
   } else if (name == kRbfKind) {
     model.kind = AeroModel::Kind::Rbf;
     model.rbf = read_rbf(root);
+    read_prior(root, model);
   } else {
     throw InputError("model: unknown kind " + kind.dump() + " (expected \"" + kPlateKind +
                      "\" or \"" + kRbfKind + "\")");
@@ -185,6 +200,14 @@ std::string write_aero_json(const AeroModel& model) {
     p["cd_normal"] = finite(model.plate.cd_normal, "plate.cd_normal");
     p["friction"] = finite(model.plate.friction, "plate.friction");
   } else {
+    if (model.rbf_on_plate) {
+      Json& prior = root["prior"];
+      prior["model"] = kPlateKind;
+      Json& p = prior["parameters"];
+      p["cl_max"] = finite(model.plate.cl_max, "plate.cl_max");
+      p["cd_normal"] = finite(model.plate.cd_normal, "plate.cd_normal");
+      p["friction"] = finite(model.plate.friction, "plate.friction");
+    }
     Json& w = root["distance_weights"];
     w["alpha_per_rad"] = finite(model.rbf.alpha_weight_per_rad, "rbf.alpha_weight_per_rad");
     w["reynolds"] = finite(model.rbf.reynolds_weight, "rbf.reynolds_weight");

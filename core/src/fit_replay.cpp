@@ -2,6 +2,7 @@
 #include "fit_replay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -33,9 +34,11 @@ ReplaySet::ReplaySet(const std::vector<RecordedFlight>& flights, const FitOption
   std::iota(order_.begin(), order_.end(), std::size_t{0});
   auto work = [this](std::size_t i) {
     const auto& s = flights_[i].snapshots;
-    return (s.back().t_s - s.front().t_s) * static_cast<double>(model_of(i).elements.area_m2.size());
+    return (s.back().t_s - s.front().t_s) *
+           static_cast<double>(model_of(i).elements.area_m2.size());
   };
-  std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return work(a) > work(b); });
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return work(a) > work(b); });
 }
 
 std::vector<ReplayedFlight> ReplaySet::replays(const CoefficientTable& coefficients) {
@@ -47,13 +50,50 @@ std::vector<ReplayedFlight> ReplaySet::replays(const CoefficientTable& coefficie
   return out;
 }
 
-std::vector<FlightMisfit> ReplaySet::misfits(const CoefficientTable& coefficients) {
+std::vector<FlightMisfit> ReplaySet::misfits(const CoefficientTable& coefficients,
+                                             std::vector<double>* residuals) {
   std::vector<FlightMisfit> out(flights_.size());
+  std::vector<std::vector<double>> parts(residuals ? flights_.size() : 0);
   pool_.run(flights_.size(), [&](std::size_t k) {
     const std::size_t i = order_[k];
-    const ReplayedFlight replay = replay_flight(flights_[i], model_of(i), coefficients, options_.replay);
+    const ReplayedFlight replay =
+        replay_flight(flights_[i], model_of(i), coefficients, options_.replay);
     out[i] = misfit_of(flights_[i], replay, options_.weights);
+    if (residuals) parts[i] = residuals_of(flights_[i], replay, options_.weights);
   });
+  if (residuals) {
+    residuals->clear();
+    for (const std::vector<double>& p : parts)
+      residuals->insert(residuals->end(), p.begin(), p.end());
+  }
+  return out;
+}
+
+std::vector<double> residuals_of(const RecordedFlight& flight, const ReplayedFlight& replay,
+                                 const MisfitWeights& weights) {
+  std::vector<double> out;
+  const double wh = std::sqrt(weights.height_per_m2);
+  const double wv = std::sqrt(weights.linear_per_m2_s2);
+  const double ww = std::sqrt(weights.angular_s2);
+  for (std::size_t i = 1; i < flight.snapshots.size(); ++i) {
+    const FlightSnapshot& recorded = flight.snapshots[i];
+    const std::size_t first = out.size();
+    const bool reached = i < replay.snapshots.size();
+    const FlightSnapshot& simulated = reached ? replay.snapshots[i] : recorded;
+    out.push_back(wh * (simulated.height_m - recorded.height_m));
+    for (int c = 0; c < 3; ++c) {
+      if (recorded.velocity_known[c])
+        out.push_back(wv * (simulated.velocity_m_s[c] - recorded.velocity_m_s[c]));
+    }
+    for (int c = 0; c < 3; ++c) {
+      if (recorded.omega_known[c])
+        out.push_back(ww * (simulated.omega_rad_s[c] - recorded.omega_rad_s[c]));
+    }
+    if (!reached) {
+      const double share = std::sqrt(kIncompleteSnapshotMisfit / double(out.size() - first));
+      std::fill(out.begin() + std::ptrdiff_t(first), out.end(), share);
+    }
+  }
   return out;
 }
 
@@ -64,16 +104,21 @@ FlightMisfit misfit_of(const RecordedFlight& flight, const ReplayedFlight& repla
   const MeasurementUncertainty& u = flight.uncertainty;
   for (std::size_t i = 1; i < flight.snapshots.size(); ++i) {
     const FlightSnapshot& recorded = flight.snapshots[i];
-    const double m = i < replay.snapshots.size() ? snapshot_misfit(replay.snapshots[i], recorded, weights)
-                                                 : kIncompleteSnapshotMisfit;
+    const double m = i < replay.snapshots.size()
+                         ? snapshot_misfit(replay.snapshots[i], recorded, weights)
+                         : kIncompleteSnapshotMisfit;
     out.snapshot_misfit.push_back(m);
     out.misfit += m;
     if (u.given) {
       // expected value of eq. 8 when only the measurement noise differs
-      const auto known = [](const std::array<bool, 3>& k) { return double(k[0]) + double(k[1]) + double(k[2]); };
-      out.noise_level += weights.height_per_m2 * u.height_m * u.height_m +
-                         weights.linear_per_m2_s2 * known(recorded.velocity_known) * u.velocity_m_s * u.velocity_m_s +
-                         weights.angular_s2 * known(recorded.omega_known) * u.omega_rad_s * u.omega_rad_s;
+      const auto known = [](const std::array<bool, 3>& k) {
+        return double(k[0]) + double(k[1]) + double(k[2]);
+      };
+      out.noise_level +=
+          weights.height_per_m2 * u.height_m * u.height_m +
+          weights.linear_per_m2_s2 * known(recorded.velocity_known) * u.velocity_m_s *
+              u.velocity_m_s +
+          weights.angular_s2 * known(recorded.omega_known) * u.omega_rad_s * u.omega_rad_s;
     }
   }
   return out;

@@ -13,8 +13,10 @@ class ReplaySet {
  public:
   ReplaySet(const std::vector<RecordedFlight>& flights, const FitOptions& options);
 
-  /// Misfit of every flight under `coefficients`, in the flights' order.
-  std::vector<FlightMisfit> misfits(const CoefficientTable& coefficients);
+  /// Misfit of every flight under `coefficients`, in the flights' order. With `residuals`,
+  /// also the weighted residuals whose squares sum to the total misfit (see residuals_of).
+  std::vector<FlightMisfit> misfits(const CoefficientTable& coefficients,
+                                    std::vector<double>* residuals = nullptr);
 
   /// The simulated snapshots of every flight.
   std::vector<ReplayedFlight> replays(const CoefficientTable& coefficients);
@@ -35,5 +37,12 @@ class ReplaySet {
 /// alone would give.
 FlightMisfit misfit_of(const RecordedFlight& flight, const ReplayedFlight& replay,
                        const MisfitWeights& weights);
+
+/// The terms of eq. 8 as residuals whose squares sum to the flight's misfit: per compared
+/// snapshot sqrt(w_height) dh, then sqrt(w_linear) dv and sqrt(w_angular) domega for each
+/// measured component. A snapshot the replay did not reach gives residuals of the same count
+/// whose squares sum to the misfit_of penalty, so the vector's length never changes.
+std::vector<double> residuals_of(const RecordedFlight& flight, const ReplayedFlight& replay,
+                                 const MisfitWeights& weights);
 
 }  // namespace bamboo

@@ -12,12 +12,25 @@
 #include "bamboo/error.h"
 #include "bamboo/fit.h"
 #include "bamboo/io.h"
-#include "fit_json.h"
+#include "json_read.h"
 
 namespace bamboo {
 namespace {
 
-using namespace fit_json;
+using json_read::check_header;
+using json_read::field;
+using json_read::format_number;
+using json_read::Json;
+using json_read::number;
+using json_read::number_member;
+using json_read::optional_number;
+using json_read::text_member;
+using json_read::type_name;
+
+// object[key]; `path` is the object's own path
+const Json& member(const Json& object, const std::string& key, const std::string& path) {
+  return json_read::member(object, key, field(path, key));
+}
 
 constexpr const char* kPlanFormat = "bamboo-copter-synthetic-plan";
 constexpr double kAloftShare = 0.8;     // t3 before this share of the time aloft
@@ -98,7 +111,7 @@ std::vector<double> automatic_times(const SyntheticPlan& plan, const SyntheticFl
 }  // namespace
 
 SyntheticPlan read_synthetic_plan_json(const std::string& text, const DesignResolver& resolve) {
-  const Json root = fit_json::parse(text);
+  const Json root = json_read::parse(text);
   check_header(root, kPlanFormat, "plan");
   SyntheticPlan plan;
   plan.name = text_member(root, "name", "", "synthetic flights");

@@ -9,61 +9,27 @@
 #include "bamboo/error.h"
 #include "bamboo/flights.h"
 #include "bamboo/io.h"
-#include "fit_json.h"
+#include "json_read.h"
 
 namespace bamboo {
 
-namespace fit_json {
-
-Json parse(const std::string& text) {
-  if (text.size() > kMaxFileBytes) throw InputError("file: larger than 1 MiB");
-  // refuse deep nesting before nlohmann's recursive copies and dumps see it
-  int depth = 0;
-  bool in_string = false;
-  bool escaped = false;
-  for (const char ch : text) {
-    if (in_string) {
-      if (escaped) {
-        escaped = false;
-      } else if (ch == '\\') {
-        escaped = true;
-      } else if (ch == '"') {
-        in_string = false;
-      }
-    } else if (ch == '"') {
-      in_string = true;
-    } else if (ch == '[' || ch == '{') {
-      if (++depth > 64) throw InputError("json: nested deeper than 64 levels");
-    } else if (ch == ']' || ch == '}') {
-      --depth;
-    }
-  }
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    // drop nlohmann's "[json.exception.parse_error.101] " prefix, keep the position
-    std::string message = e.what();
-    const auto bracket = message.find("] ");
-    if (bracket != std::string::npos) message = message.substr(bracket + 2);
-    throw InputError("json: " + message);
-  }
-}
-
-void check_header(const Json& root, const char* format, const std::string& what) {
-  if (!root.is_object()) throw InputError(what + ": expected a JSON object, got " + type_name(root));
-  const auto it = root.find("format");
-  if (it == root.end() || *it != format) throw InputError(std::string("format: expected \"") + format + "\"");
-  const Json& version = member(root, "version", "");
-  if (!version.is_number() || version.get<double>() != 1.0) {
-    throw InputError("version: unsupported " + version.dump() + " (this reader knows version 1)");
-  }
-}
-
-}  // namespace fit_json
 
 namespace {
 
-using namespace fit_json;
+using json_read::check_header;
+using json_read::check_range;
+using json_read::field;
+using json_read::format_number;
+using json_read::Json;
+using json_read::number;
+using json_read::number_member;
+using json_read::text_member;
+using json_read::type_name;
+
+// object[key]; `path` is the object's own path
+const Json& member(const Json& object, const std::string& key, const std::string& path) {
+  return json_read::member(object, key, field(path, key));
+}
 
 constexpr const char* kFormat = "bamboo-copter-flights";
 constexpr int kVersion = 1;
@@ -279,7 +245,7 @@ const char* const kCsvOmega[3] = {"wx_rad_s", "wy_rad_s", "wz_rad_s"};
 const char* role_name(FlightRole role) { return role == FlightRole::Training ? "training" : "validation"; }
 
 FlightSet read_flights_json(const std::string& text, const DesignResolver& resolve) {
-  const Json root = fit_json::parse(text);
+  const Json root = json_read::parse(text);
   check_header(root, kFormat, "flights file");
 
   FlightSet set;

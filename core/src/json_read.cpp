@@ -101,4 +101,54 @@ const Json& object_member(const Json& object, const std::string& key, const std:
   return value;
 }
 
+std::string field(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+void check_header(const Json& root, const std::string& format, const std::string& what) {
+  if (!root.is_object()) throw InputError(what + ": expected a JSON object, got " + type_name(root));
+  const auto it = root.find("format");
+  if (it == root.end() || *it != format) throw InputError("format: expected \"" + format + "\"");
+  const Json& version = member(root, "version", "version");
+  if (!version.is_number() || version.get<double>() != 1.0) {
+    throw InputError("version: unsupported " + version.dump() + " (this reader knows version 1)");
+  }
+}
+
+void check_range(double x, double lo, double hi, const std::string& path) {
+  if (!std::isfinite(x)) throw InputError(path + ": not a finite number");
+  if (x < lo || x > hi) {
+    throw InputError(path + ": " + format_number(x) + " is outside " + format_number(lo) + ".." +
+                     format_number(hi));
+  }
+}
+
+double number(const Json& value, const std::string& path, double lo, double hi) {
+  if (!value.is_number()) throw InputError(path + ": not a number, got " + type_name(value));
+  const double x = value.get<double>();
+  check_range(x, lo, hi, path);
+  return x;
+}
+
+double number_member(const Json& object, const std::string& key, const std::string& path, double lo, double hi) {
+  const std::string where = field(path, key);
+  return number(member(object, key, where), where, lo, hi);
+}
+
+double optional_number(const Json& object, const std::string& key, const std::string& path, double lo, double hi,
+                       double fallback) {
+  return object.contains(key) ? number_member(object, key, path, lo, hi) : fallback;
+}
+
+std::string text_member(const Json& object, const std::string& key, const std::string& path,
+                        const std::string& fallback, std::size_t max_bytes) {
+  const auto it = object.find(key);
+  if (it == object.end()) return fallback;
+  const std::string where = field(path, key);
+  if (!it->is_string()) throw InputError(where + ": expected a string, got " + type_name(*it));
+  std::string value = it->get<std::string>();
+  if (value.size() > max_bytes) throw InputError(where + ": longer than " + std::to_string(max_bytes) + " bytes");
+  return value;
+}
+
 }  // namespace bamboo::json_read

@@ -29,4 +29,30 @@ const Json& member(const Json& object, const std::string& key, const std::string
 /// object[key] that must be an object.
 const Json& object_member(const Json& object, const std::string& key, const std::string& path);
 
+// Field readers that take the path of the object holding the field ("" at the top level) and
+// name the field in their errors: "flights[3].snapshots[1].height_m: not a number, got string".
+
+/// "path.key", or "key" at the top level.
+std::string field(const std::string& path, const std::string& key);
+
+/// Checks that `root` is an object with this "format" and "version" 1; `what` names the file
+/// kind when root is not an object.
+void check_header(const Json& root, const std::string& format, const std::string& what);
+
+/// InputError "path: ..." unless x is finite and within [lo, hi].
+void check_range(double x, double lo, double hi, const std::string& path);
+
+/// A number within [lo, hi]; `path` is the value's own path.
+double number(const Json& value, const std::string& path, double lo, double hi);
+
+/// object[key] as a number within [lo, hi]: required, or `fallback` when absent.
+double number_member(const Json& object, const std::string& key, const std::string& path, double lo,
+                     double hi);
+double optional_number(const Json& object, const std::string& key, const std::string& path,
+                       double lo, double hi, double fallback);
+
+/// object[key] as a string of at most max_bytes, or `fallback` when absent.
+std::string text_member(const Json& object, const std::string& key, const std::string& path,
+                        const std::string& fallback, std::size_t max_bytes = 200);
+
 }  // namespace bamboo::json_read

@@ -1,6 +1,7 @@
 // Fitting the coefficients to recorded flights (paper 5.3) and the flight data formats.
 // The fits here are small (a few flights, few centres) so that the suite stays fast; the full
-// 28-flight, 8-centre fit is tests/bench/fit_bench.cpp.
+// 28-flight, 8-centre fit is tests/bench/fit_bench.cpp. The fit is a correction on the default
+// revolving-plate prior (fit.h); the synthetic reference is a plate with other numbers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,7 +40,9 @@ SyntheticPlan plan_of(const std::vector<std::string>& names, bool noise) {
 
 // a small training set covering lifting and flat wings, and held-out two-blade and asymmetric ones
 const std::vector<std::string> kSmallTraining = {"classic-20 #1", "four-15 #2", "paddle-25 #1", "flat-wide-0 #1"};
-const std::vector<std::string> kSmallValidation = {"swept-18 #1", "asymmetric-two #1"};
+// (narrow-12, whose long blades the default model gets worst, keeps the noisy test from passing
+// with the default model alone)
+const std::vector<std::string> kSmallValidation = {"narrow-12 #1", "asymmetric-two #1"};
 
 FitOptions small_fit_options(int centers) {
   FitOptions options;
@@ -51,8 +54,9 @@ FitOptions small_fit_options(int centers) {
 // load-weighted RMS difference of (c_d, c_l) between two models over what the wing elements met
 // along the reference flights between release and the last snapshot (every 10 ms): the range of
 // (alpha, Re) the data cover, weighted by how much each element's coefficients move the copter
+// (only elements with |alpha| <= max_alpha_rad count)
 double coefficient_error(const std::vector<RecordedFlight>& flights, const AeroModel& truth,
-                         const AeroModel& a, const AeroModel& b) {
+                         const AeroModel& a, const AeroModel& b, double max_alpha_rad = kPi) {
   const CoefficientTable reference(truth), table_a(a), table_b(b);
   double sum = 0.0, weight = 0.0;
   for (const RecordedFlight& flight : flights) {
@@ -67,7 +71,7 @@ double coefficient_error(const std::vector<RecordedFlight>& flights, const AeroM
       aerodynamic_loads(model.elements, table_a, to_body * sample.velocity_m_s, to_body * sample.omega_rad_s, &sa);
       aerodynamic_loads(model.elements, table_b, to_body * sample.velocity_m_s, to_body * sample.omega_rad_s, &sb);
       for (std::size_t i = 0; i < sa.size(); ++i) {
-        if (sa[i].reynolds <= 0.0) continue;
+        if (sa[i].reynolds <= 0.0 || std::fabs(sa[i].alpha_rad) > max_alpha_rad) continue;
         const double speed = sa[i].reynolds * kAirViscosity_Pa_s / (kAirDensity_kg_m3 * model.elements.chord_m[i]);
         const double load = speed * speed * model.elements.area_m2[i];
         const double dd = sa[i].coefficients.cd - sb[i].coefficients.cd;
@@ -78,6 +82,17 @@ double coefficient_error(const std::vector<RecordedFlight>& flights, const AeroM
     }
   }
   return std::sqrt(sum / weight);
+}
+
+// the expected eq. 8 misfit of `flights` from measurement noise `u` at the compared snapshots
+double expected_noise_misfit(const std::vector<RecordedFlight>& flights, const MeasurementUncertainty& u) {
+  const MisfitWeights w;
+  const double per_snapshot = w.height_per_m2 * u.height_m * u.height_m +
+                              3.0 * w.linear_per_m2_s2 * u.velocity_m_s * u.velocity_m_s +
+                              3.0 * w.angular_s2 * u.omega_rad_s * u.omega_rad_s;
+  double sum = 0.0;
+  for (const RecordedFlight& f : flights) sum += per_snapshot * double(f.snapshots.size() - 1);
+  return sum;
 }
 
 class CountingSink final : public ProgressSink {
@@ -198,27 +213,41 @@ TEST(FitTest, ShippedDataSetIsTheGeneratorsOutput) {
 // ---- the fit ----
 
 TEST(FitTest, RecoversTheReferenceFromNoiseFreeFlights) {
-  // held-out flights fall to a small share of the misfit the shipped default leaves, and the
-  // fitted coefficients move from where the fit starts (c = 0) towards the reference where the
-  // data are. (They do not come closer than the default model, which has the reference's form:
-  // three snapshots per flight pin down the flights, not every coefficient; see the README.)
-  constexpr double kHeldOutShare = 0.3;      // of the default model's held-out misfit (measured 0.22)
-  constexpr double kCoefficientShare = 0.5;  // of the starting model's coefficient error (measured 0.3)
+  // noise-free flights of the reference model: the held-out flights' misfit falls to near zero
+  // and the fitted coefficients approach the reference where the data are
+  // held out: below 2% of the default model's misfit (measured 0.1%), and near zero: below a
+  // tenth of what the stated measurement noise alone would give at these snapshots (measured
+  // about a hundredth). Three snapshots per flight pin down the flights, not every coefficient:
+  // where the flights carry under 1% of the load (|alpha| > 40 degrees, near the stick) the fit
+  // is free to differ, so the load-weighted coefficient error must fall below 40% of the
+  // prior's (measured 23%), not to zero.
+  constexpr double kHeldOutShare = 0.02;
+  constexpr double kHeldOutNoiseShare = 0.1;
+  constexpr double kCoefficientShare = 0.4;
+  // where most of the load is (|alpha| <= 20 degrees: 86% of it): below 30% of the prior's
+  // error (measured 19%, an RMS of 0.019 in c_d and c_l against the prior's 0.10)
+  constexpr double kCoreAlpha_rad = 20.0 * kPi / 180.0;
+  constexpr double kCoreCoefficientShare = 0.3;
   const SyntheticPlan train_plan = plan_of(kSmallTraining, false);
   const FlightSet training = synthesize_flights(train_plan);
   const FlightSet validation = synthesize_flights(plan_of(kSmallValidation, false));
   SilentProgress silent;
   const FitResult fit = fit_aero(training.flights, small_fit_options(3), silent, validation.flights);
-  ASSERT_FALSE(fit.stages.empty());
+  ASSERT_EQ(fit.stages.size(), 3u);
   const double held_out_default = total_misfit(flight_misfits(validation.flights, default_aero_model()));
   const double held_out_fit = total_misfit(flight_misfits(validation.flights, fit.model));
-  EXPECT_LT(held_out_fit, kHeldOutShare * held_out_default)
-      << "default " << held_out_default << ", fit " << held_out_fit;
-  AeroModel start = fit.model;
-  start.rbf.centers.clear();
-  const double error_start = coefficient_error(training.flights, train_plan.reference, start, train_plan.reference);
+  EXPECT_LT(held_out_fit, kHeldOutShare * held_out_default) << "default " << held_out_default << ", fit " << held_out_fit;
+  const double noise_level = expected_noise_misfit(validation.flights, shipped_plan().noise);
+  EXPECT_LT(held_out_fit, kHeldOutNoiseShare * noise_level) << "noise alone would give " << noise_level;
+  // the fit starts from the prior (the default model); the coefficients must come closer
+  const double error_start = coefficient_error(training.flights, train_plan.reference, default_aero_model(), train_plan.reference);
   const double error_fit = coefficient_error(training.flights, train_plan.reference, fit.model, train_plan.reference);
   EXPECT_LT(error_fit, kCoefficientShare * error_start) << "start " << error_start << ", fit " << error_fit;
+  const double core_start = coefficient_error(training.flights, train_plan.reference, default_aero_model(),
+                                              train_plan.reference, kCoreAlpha_rad);
+  const double core_fit = coefficient_error(training.flights, train_plan.reference, fit.model,
+                                            train_plan.reference, kCoreAlpha_rad);
+  EXPECT_LT(core_fit, kCoreCoefficientShare * core_start) << "start " << core_start << ", fit " << core_fit;
   // each stage starts from the previous optimum, so the training misfit never rises
   for (std::size_t k = 1; k < fit.stages.size(); ++k) {
     EXPECT_LE(fit.stages[k].training_misfit, fit.stages[k - 1].training_misfit) << "stage " << k;
@@ -227,22 +256,30 @@ TEST(FitTest, RecoversTheReferenceFromNoiseFreeFlights) {
 
 TEST(FitTest, WithNoiseHeldOutMisfitFallsToTheNoiseLevel) {
   // the noise level: the reference model's own misfit on the noisy held-out flights
-  constexpr double kNoiseLevelFactor = 3.0;
+  // within 1.5 times the noise level (measured 1.08; the default model leaves 5 times it): the
+  // fit explains all but the noise, and four noisy training flights (their first snapshot is
+  // the replay's initial condition) leave some of their own noise in the fitted coefficients
+  constexpr double kNoiseLevelFactor = 1.5;
   const SyntheticPlan train_plan = plan_of(kSmallTraining, true);
   const FlightSet training = synthesize_flights(train_plan);
   const FlightSet validation = synthesize_flights(plan_of(kSmallValidation, true));
   SilentProgress silent;
   const FitResult fit = fit_aero(training.flights, small_fit_options(3), silent, validation.flights);
-  ASSERT_GE(fit.stages.size(), 2u);
+  ASSERT_EQ(fit.stages.size(), 3u);
   const double noise_level = total_misfit(flight_misfits(validation.flights, train_plan.reference));
+  const double held_out_default = total_misfit(flight_misfits(validation.flights, default_aero_model()));
   EXPECT_LT(fit.stages.back().validation_misfit, fit.stages.front().validation_misfit);
-  EXPECT_LT(fit.stages.back().validation_misfit, kNoiseLevelFactor * noise_level)
-      << "noise level " << noise_level;
+  EXPECT_LT(fit.stages.back().validation_misfit, held_out_default)
+      << "first " << fit.stages.front().validation_misfit << ", last " << fit.stages.back().validation_misfit;
+  EXPECT_LT(fit.stages.back().validation_misfit, kNoiseLevelFactor * noise_level) << "noise level " << noise_level;
 }
 
 TEST(FitTest, CancelReturnsTheBestSoFar) {
   constexpr int kStopAfter = 25;
   constexpr double kMisfitTol = 1e-12;  // relative: the same replay twice
+  // the fit replays on a fixed table grid (aero.h), flight_misfits on the model's adaptive one;
+  // both hold c to kCoefficientTableTol, which moves this misfit by about 1e-4 relative
+  constexpr double kTableMisfitTol = 1e-3;  // relative
   const FlightSet training = synthesize_flights(plan_of(kSmallTraining, true));
   CountingSink sink(kStopAfter);
   const FitResult fit = fit_aero(training.flights, small_fit_options(4), sink);
@@ -251,7 +288,7 @@ TEST(FitTest, CancelReturnsTheBestSoFar) {
   ASSERT_FALSE(fit.stages.empty());
   EXPECT_EQ(sink.last.stage, "centre 1 of 4");
   const double replayed = total_misfit(flight_misfits(training.flights, fit.model));
-  EXPECT_NEAR(replayed, sink.best_cost, kMisfitTol * sink.best_cost);
+  EXPECT_NEAR(replayed, sink.best_cost, kTableMisfitTol * sink.best_cost);
   EXPECT_NEAR(fit.stages.back().training_misfit, sink.best_cost, kMisfitTol * sink.best_cost);
 }
 
@@ -266,6 +303,110 @@ TEST(FitTest, ProgressFractionGrowsToOne) {
   EXPECT_EQ(sink.reports, fit.evaluations);
   EXPECT_LE(sink.last.fraction, 1.0);
   EXPECT_GT(sink.last.fraction, 0.0);
+}
+
+// ---- the fitted coefficient file: an RBF correction on a revolving-plate prior ----
+
+AeroModel prior_rbf() {
+  AeroModel m = default_aero_model();
+  m.kind = AeroModel::Kind::Rbf;
+  m.rbf_on_plate = true;
+  m.plate = RevolvingPlateModel{1.5, 3.1, 3.0};
+  m.rbf.centers = {{deg_to_rad(25.0), 4600.0, 0.07, -0.3}, {deg_to_rad(10.0), 12000.0, -0.2, 0.1}};
+  return m;
+}
+
+TEST(FitFileTest, PriorIsWrittenReadAndAdded) {
+  constexpr double kTol = 1e-14;  // the same sums in another order
+  const AeroModel m = prior_rbf();
+  const AeroModel again = read_aero_json(write_aero_json(m));
+  EXPECT_TRUE(again.rbf_on_plate);
+  EXPECT_EQ(again.plate.cl_max, m.plate.cl_max);
+  EXPECT_EQ(again.plate.cd_normal, m.plate.cd_normal);
+  EXPECT_EQ(again.plate.friction, m.plate.friction);
+  // c = plate + RBF, c_d kept >= 0
+  AeroModel plate = default_aero_model();
+  plate.plate = m.plate;
+  AeroModel rbf = m;
+  rbf.rbf_on_plate = false;
+  for (const double deg : {-40.0, -5.0, 0.0, 3.0, 12.0, 30.0, 80.0}) {
+    for (const double re : {1500.0, 9000.0, 25000.0}) {
+      const AeroCoefficients c = evaluate(again, deg_to_rad(deg), re);
+      const AeroCoefficients p = evaluate(plate, deg_to_rad(deg), re);
+      const AeroCoefficients r = evaluate(rbf, deg_to_rad(deg), re);
+      EXPECT_NEAR(c.cd, std::max(0.0, p.cd + r.cd), kTol) << deg << " deg, Re " << re;
+      EXPECT_NEAR(c.cl, p.cl + r.cl, kTol) << deg << " deg, Re " << re;
+      EXPECT_GE(c.cd, 0.0);
+    }
+  }
+  // a file without "prior" (older fits) is the RBF alone
+  std::string text = write_aero_json(m);
+  const auto from = text.find("  \"prior\"");
+  const auto to = text.find("  \"distance_weights\"");
+  ASSERT_NE(from, std::string::npos);
+  text.erase(from, to - from);
+  EXPECT_FALSE(read_aero_json(text).rbf_on_plate);
+}
+
+TEST(FitFileTest, RejectsABadPriorNamingTheField) {
+  const std::string good = write_aero_json(prior_rbf());
+  auto with = [&](const std::string& from, const std::string& to) {
+    const auto at = good.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return good.substr(0, at) + to + good.substr(at + from.size());
+  };
+  const std::map<std::string, std::string> cases = {
+      {with("\"model\": \"revolving-plate\"", "\"model\": \"rbf\""), "prior.model: expected \"revolving-plate\""},
+      {with("\"cl_max\": 1.5", "\"cl_max\": -1"), "prior.parameters.cl_max: "},
+      {with("\"friction\": 3.0", "\"friction\": \"x\""), "prior.parameters.friction: not a number"},
+      {with("\"prior\": {", "\"prior\": 3, \"x\": {"), "prior: expected an object"},
+  };
+  for (const auto& [text, expected] : cases) {
+    try {
+      read_aero_json(text);
+      ADD_FAILURE() << "accepted; expected " << expected;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what() << "\nexpected: " << expected;
+    }
+  }
+}
+
+TEST(FitFileTest, FixedGridTableHoldsTheModel) {
+  // the fit's fixed grid (1 degree by 1/128 of the Re range, or the prior's finer grid) holds a
+  // prior model with weights of a few tenths to the simulator's table tolerance
+  const AeroModel m = prior_rbf();
+  const CoefficientTable adaptive(m);
+  const CoefficientTable fixed(m, std::max(90, adaptive.alpha_count() - 1), std::max(128, adaptive.reynolds_count() - 1));
+  double worst = 0.0;
+  for (int i = -180; i <= 180; ++i) {
+    for (int j = 0; j <= 97; ++j) {
+      const double alpha = deg_to_rad(0.5 * i + 0.013);
+      const double re = m.reynolds_min + (m.reynolds_max - m.reynolds_min) * (j + 0.37) / 98.0;
+      const AeroCoefficients a = fixed(alpha, re), b = evaluate(m, alpha, re);
+      worst = std::max({worst, std::fabs(a.cd - b.cd), std::fabs(a.cl - b.cl)});
+    }
+  }
+  EXPECT_LT(worst, kCoefficientTableTol);
+  // a fixed grid does not depend on the weights
+  AeroModel other = m;
+  other.rbf.centers[0].cl_weight *= 3.0;
+  const CoefficientTable fixed_other(other, fixed.alpha_count() - 1, fixed.reynolds_count() - 1);
+  EXPECT_EQ(fixed_other.alpha_count(), fixed.alpha_count());
+  EXPECT_EQ(fixed_other.reynolds_count(), fixed.reynolds_count());
+}
+
+TEST(FitTest, FromZeroFitsTheRbfAloneAndWritesNoPrior) {
+  // the paper's variant: c from zero, drag weights >= 0, Re range of the data
+  const FlightSet training = synthesize_flights(plan_of({"classic-20 #1", "flat-wide-0 #1"}, false));
+  FitOptions options = small_fit_options(1);
+  options.correct_prior = false;
+  SilentProgress silent;
+  const FitResult fit = fit_aero(training.flights, options, silent);
+  ASSERT_EQ(fit.stages.size(), 1u);
+  EXPECT_FALSE(fit.model.rbf_on_plate);
+  EXPECT_GE(fit.model.rbf.centers[0].cd_weight, 0.0);
+  EXPECT_EQ(write_aero_json(fit.model).find("prior"), std::string::npos);
+  EXPECT_LT(fit.model.reynolds_min, default_aero_model().reynolds_min);  // slow elements near the stick
 }
 
 // ---- the file formats ----

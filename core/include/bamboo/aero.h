@@ -10,7 +10,8 @@
 //    make c_d even and c_l odd, and the weighted distance
 //      r_k^2 = (alpha_weight_per_rad (alpha - alpha_k))^2 + (reynolds_weight (Re - Re_k))^2,
 //      c_d = sum_k cd_weight_k (phi(r_k) + phi(r_k')),  c_l = sum_k cl_weight_k (phi(r_k) - phi(r_k'))
-//    where r_k' is the distance to the ghost centre (-alpha_k, Re_k).
+//    where r_k' is the distance to the ghost centre (-alpha_k, Re_k); optionally the RBF is a
+//    correction added to a revolving-plate prior (rbf_on_plate; c_d kept >= 0).
 // Both are defined for alpha in [-pi/2, pi/2] (the simulator's signed angle of attack); any
 // other angle is folded by half turns (a flat plate looks the same after turning by pi), and
 // Re is clamped to [reynolds_min, reynolds_max], so Re -> 0 at rest stays finite.
@@ -66,6 +67,10 @@ struct AeroModel {
   Kind kind = Kind::RevolvingPlate;
   RevolvingPlateModel plate;
   RbfModel rbf;
+  /// rbf only: when true the RBF is a correction on top of the revolving plate `plate` (the
+  /// prior), c_d = max(0, plate c_d + RBF c_d), c_l = plate c_l + RBF c_l; the file's optional
+  /// "prior" field. False (older files): the RBF alone.
+  bool rbf_on_plate = false;
   std::string name = "revolving flat plate (default)";
   std::string source;            // citation or provenance text
   double reynolds_min = 1.0e3;   // range the model is valid for; inputs are clamped to it
@@ -90,6 +95,10 @@ double fold_alpha_rad(double alpha_rad);
 class CoefficientTable {
  public:
   explicit CoefficientTable(const AeroModel& model);
+  /// A table on a fixed grid of alpha_intervals x reynolds_intervals (each at least 2, even;
+  /// no refinement), so that nearby models get the same grid: the fit's cost then changes
+  /// smoothly with the coefficients instead of jumping where the adaptive grid would change.
+  CoefficientTable(const AeroModel& model, int alpha_intervals, int reynolds_intervals);
   AeroCoefficients operator()(double alpha_rad, double reynolds) const;
   const AeroModel& model() const { return model_; }
   int alpha_count() const { return alpha_count_; }        // nodes over [0, pi/2]
@@ -97,6 +106,8 @@ class CoefficientTable {
   double error_estimate() const { return error_estimate_; }  // of c_d and c_l, from the build
 
  private:
+  void set_grid(int na, int nr, double error_estimate);  // lookup constants for na x nr intervals
+
   AeroModel model_;
   int alpha_count_ = 0;
   int reynolds_count_ = 0;

@@ -6,7 +6,8 @@
 // Objective (eq. 7): the sum of C_diff over the training flights, minimised over the weights of
 // Gaussian RBF centres (aero.h) added greedily: the first at the mean (alpha, Re) of all wing
 // elements over all snapshots, each next one at a wing element of the worst-fitted snapshot;
-// all weights are re-optimised with COBYLA after each addition.
+// all weights are re-optimised with COBYLA after each addition. By default the RBF is fitted as a
+// correction on top of a revolving-plate prior (FitOptions::correct_prior), not from zero.
 #pragma once
 
 #include <cstdint>
@@ -39,14 +40,24 @@ struct FitOptions {
   int centers = 8;  // K, the RBF centres to place
   MisfitWeights weights;
   ReplaySettings replay;
-  double alpha_weight_per_rad = 2.0;  // weighted distance of paper 5.1
-  double reynolds_weight = 1.0e-4;
+  double alpha_weight_per_rad = 2.0;  // weighted distance of paper 5.1: 1/e at 29 degrees...
+  double reynolds_weight = 0.5e-4;    // ...and at Re 2e4 apart (1e-4 left the held-out misfit
+                                      // 3% higher and falling less steadily: tests/bench/fit_bench)
   double weight_bound = 6.0;           // 0 <= cd_weight <= bound, |cl_weight| <= bound (COBYLA box)
   double initial_step = 0.4;           // COBYLA's first trust radius on the weights
   double tolerance = 1e-4;             // relative change of the objective that ends a stage
   int evaluations_per_weight = 40;     // a stage's budget: this many per optimised weight...
   int min_evaluations_per_stage = 60;  // ...but at least this many
   int threads = 0;  // flights run in parallel; 0 = all cores (1 in a single-threaded wasm build)
+  // Beyond the paper, which fits c from zero: the RBF is fitted as a correction on top of a
+  // physically sound prior (a revolving plate, written as the file's "prior"), and the fit's
+  // Re range is the prior's. A few snapshots per flight pin down the flights, not every
+  // coefficient; the prior keeps the coefficients sound where the data say little.
+  bool correct_prior = true;
+  AeroModel prior = default_aero_model();  // must be a revolving plate
+  // each stage starts from a damped Gauss-Newton step on the current residuals (new centre's
+  // weights from what the model so far leaves unexplained) before COBYLA; false: from zero
+  bool residual_start = true;
 };
 
 /// The misfit of one flight under one coefficient model.
