@@ -7,7 +7,11 @@ cd "$(dirname "$0")/.."
 
 root="$PWD/build/nlopt-wasm"
 prefix="$root/prefix"
-if [ -f "$prefix/lib/libnlopt.a" ]; then
+# compiled for size: NLopt's own work per iteration is tiny beside the simulations it asks
+# for, and nlopt_optimize links every algorithm, ~80 KB of the wasm file at -O3. The flags
+# are stamped into the prefix, so a prefix built with other flags is rebuilt once.
+flags="-Oz -DNDEBUG"
+if [ -f "$prefix/lib/libnlopt.a" ] && [ "$(cat "$prefix/flags" 2>/dev/null)" = "$flags" ]; then
   exit 0
 fi
 mkdir -p "$root"
@@ -38,10 +42,12 @@ fi
 export NODE_PATH=/usr/share/nodejs
 echo "nlopt-wasm: building $(basename "$src_dir") with Emscripten" >&2
 emcmake cmake -S "$src_dir" -B "$root/build" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_C_FLAGS_RELEASE="$flags" -DCMAKE_CXX_FLAGS_RELEASE="$flags" \
   -DBUILD_SHARED_LIBS=OFF -DNLOPT_PYTHON=OFF -DNLOPT_OCTAVE=OFF -DNLOPT_MATLAB=OFF \
   -DNLOPT_GUILE=OFF -DNLOPT_SWIG=OFF -DNLOPT_TESTS=OFF -DNLOPT_FORTRAN=OFF \
   -DNLOPT_CXX=OFF \
   -DCMAKE_INSTALL_PREFIX="$prefix" >/dev/null
 cmake --build "$root/build" -j "$(nproc)" >/dev/null
 cmake --install "$root/build" >/dev/null
+echo "$flags" > "$prefix/flags"
 echo "nlopt-wasm: installed $prefix/lib/libnlopt.a" >&2

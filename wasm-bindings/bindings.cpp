@@ -24,10 +24,12 @@
 #include "bamboo/forces.h"
 #include "bamboo/io.h"
 #include "bamboo/mass.h"
+#include "convert.h"
 #include "guarded.h"
 
 namespace {
 
+using bamboo::wasm::flight_value;
 using bamboo::wasm::guarded;
 using emscripten::val;
 
@@ -42,11 +44,6 @@ val rows3(const Eigen::Matrix3d& m) {
   val out = val::array();
   for (int i = 0; i < 3; ++i) out.set(i, vec3(m.row(i).transpose()));
   return out;
-}
-
-// a Float64Array that owns a copy of `data` (survives heap growth and our vector's death)
-val float64_copy(const std::vector<double>& data) {
-  return val(emscripten::typed_memory_view(data.size(), data.data())).call<val>("slice");
 }
 
 val mass_properties_value(const bamboo::MassProperties& props) {
@@ -81,51 +78,6 @@ struct SimulateOptions {
   double min_spin_fraction = 0.1;
   int elements_per_wing = bamboo::kDefaultElementsPerWing;
 };
-
-val flight_value(const bamboo::Flight& flight) {
-  const std::size_t n = flight.samples.size();
-  std::vector<double> t(n), height(n), spin(n), tilt(n), energy(n);
-  std::vector<double> position(3 * n), velocity(3 * n), omega(3 * n), momentum(3 * n);
-  std::vector<double> orientation(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const bamboo::FlightSample& s = flight.samples[i];
-    t[i] = s.t_s;
-    height[i] = s.height_m();
-    spin[i] = s.spin_rad_s;
-    tilt[i] = bamboo::rad_to_deg(s.tilt_rad);
-    energy[i] = s.kinetic_energy_J;
-    for (int k = 0; k < 3; ++k) {
-      position[3 * i + k] = s.position_m[k];
-      velocity[3 * i + k] = s.velocity_m_s[k];
-      omega[3 * i + k] = s.omega_rad_s[k];
-      momentum[3 * i + k] = s.angular_momentum[k];
-    }
-    orientation[4 * i + 0] = s.orientation.w();
-    orientation[4 * i + 1] = s.orientation.x();
-    orientation[4 * i + 2] = s.orientation.y();
-    orientation[4 * i + 3] = s.orientation.z();
-  }
-  val out = val::object();
-  out.set("t", float64_copy(t));
-  out.set("height_m", float64_copy(height));
-  out.set("spin_rad_s", float64_copy(spin));
-  out.set("tilt_deg", float64_copy(tilt));
-  out.set("kinetic_energy_J", float64_copy(energy));
-  out.set("position_m", float64_copy(position));
-  out.set("velocity_m_s", float64_copy(velocity));
-  out.set("omega_rad_s", float64_copy(omega));
-  out.set("angular_momentum", float64_copy(momentum));
-  out.set("orientation", float64_copy(orientation));
-  out.set("failed", flight.failed);
-  out.set("failure_time_s", flight.failed ? val(flight.failure_time_s) : val::null());
-  out.set("flight_time_s", flight.flight_time_s);
-  out.set("max_height_m", flight.max_height_m);
-  out.set("landed", flight.landed);
-  out.set("end_reason", flight.end_reason);
-  out.set("steps", flight.steps);
-  out.set("rejected_steps", flight.rejected_steps);
-  return out;
-}
 
 // the integrator's defaults, so that the friendly module does not restate them
 val simulation_defaults() {

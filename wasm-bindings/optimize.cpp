@@ -12,10 +12,14 @@
 
 #include "bamboo/io.h"
 #include "bamboo/optimize.h"
+#include "convert.h"
 #include "guarded.h"
 
 namespace {
 
+using bamboo::wasm::float64_copy;
+using bamboo::wasm::FlightArrays;
+using bamboo::wasm::flight_value;
 using bamboo::wasm::guarded;
 using emscripten::val;
 
@@ -56,27 +60,6 @@ val terms_value(const bamboo::CostTerms& c) {
   return out;
 }
 
-val float64_copy(const std::vector<double>& data) {
-  return val(emscripten::typed_memory_view(data.size(), data.data())).call<val>("slice");
-}
-
-// the summary of `bamboo optimize` plus the height curve for the graph
-val flight_value(const bamboo::Flight& flight) {
-  std::vector<double> t, height;
-  for (const bamboo::FlightSample& s : flight.samples) {
-    t.push_back(s.t_s);
-    height.push_back(s.height_m());
-  }
-  val out = val::object();
-  out.set("t", float64_copy(t));
-  out.set("height_m", float64_copy(height));
-  out.set("flight_time_s", flight.flight_time_s);
-  out.set("max_height_m", flight.max_height_m);
-  out.set("failed", flight.failed);
-  out.set("failure_time_s", flight.failed ? val(flight.failure_time_s) : val::null());
-  return out;
-}
-
 val optimize_design(const std::string& design_text, const std::string& aero_text, val on_progress) {
   return guarded([&] {
     const bamboo::Design design = bamboo::read_design_json(design_text);
@@ -99,8 +82,9 @@ val optimize_design(const std::string& design_text, const std::string& aero_text
     out.set("cancelled", r.cancelled);
     out.set("before", terms_value(r.before));
     out.set("after", terms_value(r.after));
-    out.set("flight_before", flight_value(r.flight_before));
-    out.set("flight_after", flight_value(r.flight_after));
+    // the height curves for the graph and the summaries
+    out.set("flight_before", flight_value(r.flight_before, FlightArrays::kCurve));
+    out.set("flight_after", flight_value(r.flight_after, FlightArrays::kCurve));
     out.set("stages", stages);
     return out;
   });

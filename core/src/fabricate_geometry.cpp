@@ -11,7 +11,7 @@ namespace bamboo::fab {
 
 Options::Options(const std::string& options_json) {
   const std::string text = options_json.empty() ? "{}" : options_json;
-  json_ = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  json_ = nlohmann::ordered_json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (json_.is_discarded() || !json_.is_object()) {
     throw InputError("options: expected a JSON object such as {\"sheet_width_mm\": 300}");
   }

@@ -25,7 +25,7 @@ class Options {
   void reject_unknown() const;
 
  private:
-  nlohmann::json json_;
+  nlohmann::ordered_json json_;  // the one nlohmann instantiation of the library (json_read.h)
   std::set<std::string> known_;
 };
 

@@ -2,33 +2,97 @@
 //  - first load to an interactive editor (cold context, localhost),
 //  - each drag update (simulate + redraw of graph, 3D view, top view and panel) over ~100
 //    synthetic pointermoves that swing a wing around the stick,
-//  - the wasm file size and heap after opening every example.
-// Prints a table of medians. Run: node tests/bench/browser_drag.mjs
+//  - the wasm file size and heap after opening every example,
+//  - wasm simulate in the page against the native build in the same run: the same design
+//    file, the same 4-second flight as tests/bench/wasm_vs_native.mjs (flight_bench's), both
+//    pinned to core 0 (the machine's cores differ in speed), rounds alternating; each page
+//    round warms up until V8 has tiered the module up, then takes the median of its repeats.
+//    It times the app's call, bamboo.simulate(design object): the design's JSON text, the
+//    parse and the flight model are part of every call, as on every edit.
+// Prints a table of medians. Run: node tests/bench/browser_drag.mjs [--wasm DIR]; with
+// --wasm the page loads bamboo_wasm.{mjs,wasm} from DIR (another build) instead of web/wasm.
+import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { openApp, root, startHarness, toClient } from '../e2e/harness.mjs';
+import { DESIGN, FLIGHT, median, runNativeRound } from './wasm_vs_native.mjs';
 
 const kLoads = 5;
 const kMoves = 100;
 const kWarmupMoves = 10;
+const kSimRounds = 5;
+const kSimWarmup = 30;   // Liftoff first; V8 tiers hot functions up to TurboFan meanwhile
+const kSimRepeats = 31;
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
+// pins every process below this one (Chromium's and its threads) to `cpus`: core 0 as the
+// native bench is, or back to all cores; new renderers appear per page, so it is called
+// again before each round
+function pinChildren(cpus) {
+  const children = new Map();
+  for (const pid of fs.readdirSync('/proc').filter((d) => /^\d+$/.test(d))) {
+    try {
+      const stat = fs.readFileSync(`/proc/${pid}/stat`, 'utf8');
+      const ppid = Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]);
+      if (!children.has(ppid)) children.set(ppid, []);
+      children.get(ppid).push(Number(pid));
+    } catch { /* gone */ }
+  }
+  const todo = [process.pid];
+  let pinned = 0;
+  while (todo.length) {
+    for (const child of children.get(todo.pop()) ?? []) {
+      if (spawnSync('taskset', ['-a', '-p', '-c', cpus, String(child)]).status === 0) pinned++;
+      todo.push(child);
+    }
+  }
+  return pinned;
+}
+
+// one page round: warm up, then the median ms per call of the app's simulate
+async function pageSimulateRound(page, flight) {
+  return await page.evaluate(async ({ flight, warmup, repeats }) => {
+    const { bamboo, design } = window.__bambooApp;
+    const ms = [];
+    let result;
+    for (let k = 0; k < warmup + repeats; k++) {
+      const t0 = performance.now();
+      result = bamboo.simulate(design, flight);
+      const t1 = performance.now();
+      if (k >= warmup) ms.push(t1 - t0);
+    }
+    ms.sort((a, b) => a - b);
+    return { ms: ms[Math.floor(ms.length / 2)], steps: `${result.steps} (${result.rejected_steps})` };
+  }, { flight, warmup: kSimWarmup, repeats: kSimRepeats });
+}
 const fmt = (x, digits = 2) => (Number.isFinite(x) ? x.toFixed(digits) : 'n/a');
+
+// --wasm DIR: every page of this run gets DIR's module in place of web/wasm's
+const wasmAt = process.argv.indexOf('--wasm');
+const wasmDir = wasmAt > 0 ? path.resolve(process.argv[wasmAt + 1]) : path.join(root, 'web/wasm');
+async function newContext(harness) {
+  const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 } });
+  if (wasmAt > 0) {
+    await context.route(/\/wasm\/bamboo_wasm\.(mjs|wasm)$/, (route) => {
+      const file = route.request().url().endsWith('.wasm') ? 'bamboo_wasm.wasm' : 'bamboo_wasm.mjs';
+      route.fulfill({ path: path.join(wasmDir, file),
+        contentType: file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript' });
+    });
+  }
+  return context;
+}
 
 const harness = await startHarness();
 try {
   // first load to interactive: navigation start to the app's ready mark, in a fresh context
   const loads = [];
   for (let i = 0; i < kLoads; i++) {
-    const page = await openApp(harness);
+    const page = await openApp(harness, { context: await newContext(harness) });
     loads.push(await page.evaluate(() => window.__bambooApp.readyAt_ms));
     await page.context().close();
   }
 
-  const page = await openApp(harness);
+  const page = await openApp(harness, { context: await newContext(harness) });
   await page.selectOption('#examples', 'four-blade.bamboo.json');
   await page.waitForFunction(() => window.__bambooApp.design.wings.length === 4 &&
     window.__bambooApp.live.last?.design === window.__bambooApp.design);
@@ -39,17 +103,24 @@ try {
     return toClient(page, [reach * Math.cos(rad), reach * Math.sin(rad)]);
   };
 
-  // simulate alone, for comparison with the whole update
-  const simulateOnly = await page.evaluate(() => {
-    const { bamboo, design } = window.__bambooApp;
-    const times = [];
-    for (let i = 0; i < 30; i++) {
-      const t0 = performance.now();
-      bamboo.simulate(design);
-      times.push(performance.now() - t0);
-    }
-    return times.slice(5);
-  });
+  // wasm simulate in the page against native, same design file and flight, alternating
+  const pinnedCount = pinChildren('0');
+  const nativeSim = [];
+  const pageSim = [];
+  for (let r = 0; r < kSimRounds; r++) {
+    pinChildren('0');
+    const sides = [async () => nativeSim.push(await runNativeRound()),
+      async () => pageSim.push(await pageSimulateRound(page, FLIGHT))];
+    if (r % 2) sides.reverse();
+    for (const side of sides) await side();
+  }
+  // the page's design is the example file as opened; the same step count shows the same flight
+  if (pageSim[0].steps !== nativeSim[0].steps) {
+    throw new Error(`not the same flight: page ${pageSim[0].steps} steps, native ${nativeSim[0].steps}`);
+  }
+  const simNative = median(nativeSim.map((x) => x.ms));
+  const simPage = median(pageSim.map((x) => x.ms));
+  pinChildren(`0-${os.availableParallelism() - 1}`);  // the drag below runs as the app would
 
   // the drag: each pointermove waits for the frame it triggers, as a hand-held drag would
   const p0 = await at(0);
@@ -89,7 +160,7 @@ try {
     await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design);
   }
   const heapBytes = await page.evaluate(() => window.__bambooApp.bamboo.memoryBytes?.() ?? NaN);
-  const wasmBytes = fs.statSync(path.join(root, 'web/wasm/bamboo_wasm.wasm')).size;
+  const wasmBytes = fs.statSync(path.join(wasmDir, 'bamboo_wasm.wasm')).size;
   await page.context().close();
 
   const of = (list, key) => list.map((x) => x[key]);
@@ -104,8 +175,13 @@ try {
     ['drag update, slowest', `${fmt(Math.max(...of(drag, 'total_ms')))} ms`, '', ''],
     ['update, full four-blade flight', `${fmt(median(of(full, 'total_ms')))} ms`,
       `median of ${full.length}, ${median(of(full, 'samples'))} samples`, '< 16 ms'],
-    ['simulate alone (four-blade)', `${fmt(median(simulateOnly))} ms`, `median of ${simulateOnly.length}`, ''],
-    ['wasm file', `${fmt(wasmBytes / 1024, 0)} KB`, 'web/wasm/bamboo_wasm.wasm', '< 1024 KB'],
+    [`simulate ${DESIGN} 4 s, wasm in page`, `${fmt(simPage)} ms`,
+      `median of ${kSimRounds} rounds (each median of ${kSimRepeats} after ${kSimWarmup}), ${pageSim[0].steps} steps`, ''],
+    [`simulate ${DESIGN} 4 s, native`, `${fmt(simNative)} ms`,
+      `median of ${kSimRounds} flight_bench rounds, same run, ${nativeSim[0].steps} steps`, ''],
+    ['  wasm / native', `${fmt(simPage / simNative)}x`,
+      pinnedCount ? 'both pinned to core 0' : 'not pinned (no taskset)', '< 1.5x'],
+    ['wasm file', `${fmt(wasmBytes / 1024, 0)} KB`, `${path.relative(root, wasmDir)}/bamboo_wasm.wasm, ${wasmBytes} bytes`, '< 1 MB'],
     ['wasm heap after all examples', `${fmt(heapBytes / 2 ** 20, 1)} MB`, 'bamboo.memoryBytes()', '< 32 MB'],
   ];
   const widths = [0, 1, 2, 3].map((c) => Math.max(...rows.map((r) => r[c].length), ['what', 'value', 'how', 'target'][c].length));

@@ -5,32 +5,36 @@
 //   native: build/native/tests/bench/flight_bench (its 4-second table; the rest is skipped)
 //   wasm:   bamboo.simulate() from web/lib/bamboo.mjs, the call the app makes on every edit
 //           (it also parses the design and builds the flight model, ~0.1% of the flight)
-// Usage: node tests/bench/wasm_vs_native.mjs [--rounds 3]. Prints a table; never fails on
-// a timing. Needs scripts/build-native.sh and scripts/build-wasm.sh to have run.
+// Usage: node tests/bench/wasm_vs_native.mjs [--rounds 3] [--wasm DIR]... Prints a table;
+// never fails on a timing. Needs scripts/build-native.sh and scripts/build-wasm.sh to have
+// run. Each --wasm DIR (a folder holding bamboo_wasm.mjs and .wasm, e.g. another build's
+// wasm-bindings/) adds a wasm side to the same alternating rounds, to compare builds.
 import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
+import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
-const DESIGN = 'four-blade';
+export const DESIGN = 'four-blade';
 const NATIVE_BENCH = process.env.BAMBOO_FLIGHT_BENCH ?? `${ROOT}build/native/tests/bench/flight_bench`;
-const WASM = `${ROOT}web/wasm/bamboo_wasm.wasm`;
+const WASM_DIR = `${ROOT}web/wasm`;
 const WARMUP = 5;
 const REPEATS = 31;
 // the same flight as flight_bench's four_seconds(): a full 4 s whatever happens, with the
 // core's default step control
-const FLIGHT = { duration_s: 4, stop_at_ground: false, min_spin_fraction: 0 };
+export const FLIGHT = { duration_s: 4, stop_at_ground: false, min_spin_fraction: 0 };
 
-function median(values) {
+export function median(values) {
   const sorted = [...values].sort((a, b) => a - b);
   return sorted[Math.floor(sorted.length / 2)];
 }
 
 // one wasm round, run in a child pinned to core 0: prints {ms, elements, steps}
-async function wasmSide() {
-  const { loadBamboo } = await import('../../web/lib/bamboo-node.mjs');
-  const bamboo = await loadBamboo();
+async function wasmSide(dir) {
+  const { createBamboo } = await import('../../web/lib/bamboo.mjs');
+  const { default: factory } = await import(new URL(`file://${dir}/bamboo_wasm.mjs`).href);
+  const bamboo = await createBamboo(factory, { wasmBinary: readFileSync(`${dir}/bamboo_wasm.wasm`) });
   const design = readFileSync(`${ROOT}data/designs/${DESIGN}.bamboo.json`, 'utf8');
   const ms = [];
   let flight;
@@ -45,20 +49,20 @@ async function wasmSide() {
   process.stdout.write(JSON.stringify({ ms: median(ms), elements, steps }) + '\n');
 }
 
-function pinned(command, args) {
+export function pinned(command, args) {
   const haveTaskset = spawnSync('taskset', ['-c', '0', 'true']).status === 0;
   return haveTaskset ? ['taskset', ['-c', '0', command, ...args]] : [command, args];
 }
 
-function runWasmRound() {
-  const [cmd, args] = pinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-side']);
+function runWasmRound(dir) {
+  const [cmd, args] = pinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-side', dir]);
   const out = spawnSync(cmd, args, { encoding: 'utf8' });
   if (out.status !== 0) throw new Error(`wasm side failed: ${out.stderr}`);
   return JSON.parse(out.stdout.trim().split('\n').pop());
 }
 
 // flight_bench prints its 4-second table early; stop it once the design's row is out
-function runNativeRound() {
+export function runNativeRound() {
   const [cmd, args] = pinned(NATIVE_BENCH, []);
   return new Promise((resolve, reject) => {
     const child = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'inherit'] });
@@ -83,40 +87,46 @@ function runNativeRound() {
 async function main() {
   const at = process.argv.indexOf('--rounds');
   const rounds = at > 0 ? Number(process.argv[at + 1]) : 3;
-  for (const [file, how] of [[NATIVE_BENCH, 'scripts/build-native.sh'], [WASM, 'scripts/build-wasm.sh']]) {
-    if (!existsSync(file)) throw new Error(`${file} is missing: run ${how}`);
+  const dirs = process.argv.flatMap((a, i) => (a === '--wasm' ? [path.resolve(process.argv[i + 1])] : []));
+  if (!dirs.length) dirs.push(WASM_DIR);
+  if (!existsSync(NATIVE_BENCH)) throw new Error(`${NATIVE_BENCH} is missing: run scripts/build-native.sh`);
+  for (const dir of dirs) {
+    if (!existsSync(`${dir}/bamboo_wasm.wasm`)) throw new Error(`${dir}/bamboo_wasm.wasm is missing: run scripts/build-wasm.sh`);
   }
   const native = [];
-  const wasm = [];
+  const wasm = dirs.map(() => []);
   for (let r = 0; r < rounds; ++r) {
-    // alternate which side goes first, so drift in the core's speed hits both alike
-    if (r % 2 === 0) {
-      native.push(await runNativeRound());
-      wasm.push(runWasmRound());
-    } else {
-      wasm.push(runWasmRound());
-      native.push(await runNativeRound());
-    }
-    process.stderr.write(`round ${r + 1}/${rounds}: native ${native.at(-1).ms.toFixed(2)} ms, wasm ${wasm.at(-1).ms.toFixed(2)} ms\n`);
+    // alternate which side goes first, so drift in the core's speed hits all alike
+    const sides = [async () => native.push(await runNativeRound()),
+      ...dirs.map((dir, k) => async () => wasm[k].push(runWasmRound(dir)))];
+    if (r % 2) sides.reverse();
+    for (const side of sides) await side();
+    process.stderr.write(`round ${r + 1}/${rounds}: native ${native.at(-1).ms.toFixed(2)} ms, wasm ${
+      wasm.map((w) => w.at(-1).ms.toFixed(2)).join(' / ')} ms\n`);
   }
   const nativeMs = median(native.map((x) => x.ms));
-  const wasmMs = median(wasm.map((x) => x.ms));
-  const bytes = readFileSync(WASM);
   const { elements, steps } = native[0];
 
   console.log(`## wasm (Node ${process.versions.node}) vs native, ${DESIGN}, 4 seconds of simulated flight`);
   console.log(`median of ${rounds} alternating rounds, wasm rounds each the median of ${REPEATS} flights after ${WARMUP} warm-ups (native: flight_bench's own); ${
     spawnSync('taskset', ['-c', '0', 'true']).status === 0 ? 'pinned to core 0' : 'not pinned (no taskset)'}\n`);
-  console.log('| side | design | elements | steps (rejected) | ms per flight |');
-  console.log('|---|---|---|---|---|');
-  console.log(`| native | ${DESIGN} | ${elements} | ${steps} | ${nativeMs.toFixed(3)} |`);
-  console.log(`| wasm | ${DESIGN} | ${wasm[0].elements} | ${wasm[0].steps} | ${wasmMs.toFixed(3)} |`);
-  console.log(`\nwasm / native: ${(wasmMs / nativeMs).toFixed(2)}x`);
-  console.log(`wasm file: ${(statSync(WASM).size / 1024).toFixed(0)} KiB, ${(gzipSync(bytes, { level: 9 }).length / 1024).toFixed(0)} KiB gzipped`);
+  console.log('| side | design | elements | steps (rejected) | ms per flight | / native | wasm KiB (gzipped) |');
+  console.log('|---|---|---|---|---|---|---|');
+  console.log(`| native | ${DESIGN} | ${elements} | ${steps} | ${nativeMs.toFixed(3)} | 1.00x | |`);
+  dirs.forEach((dir, k) => {
+    const ms = median(wasm[k].map((x) => x.ms));
+    const bytes = readFileSync(`${dir}/bamboo_wasm.wasm`);
+    const name = dirs.length > 1 ? `wasm ${path.relative(ROOT, dir) || dir}` : 'wasm';
+    console.log(`| ${name} | ${DESIGN} | ${wasm[k][0].elements} | ${wasm[k][0].steps} | ${ms.toFixed(3)} | ${
+      (ms / nativeMs).toFixed(2)}x | ${(bytes.length / 1024).toFixed(0)} (${(gzipSync(bytes, { level: 9 }).length / 1024).toFixed(0)}) |`);
+  });
 }
 
-if (process.argv.includes('--wasm-side')) {
-  await wasmSide();
+// tests/bench/browser_drag.mjs imports the native side
+if (process.argv[1] !== fileURLToPath(import.meta.url)) {
+  // imported: nothing to run
+} else if (process.argv.includes('--wasm-side')) {
+  await wasmSide(process.argv[process.argv.indexOf('--wasm-side') + 1]);
 } else {
   await main();
 }

@@ -3,18 +3,10 @@
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { after, before, describe, test } from 'node:test';
-import { appState, drawStroke, openApp, root, saveArtifact, startHarness, toClient, waitReady, wingStroke } from './harness.mjs';
+import { describe, test } from 'node:test';
+import { appState, drawStroke, openApp, openExample, root, saveArtifact, toClient, useHarness, waitReady, wingStroke } from './harness.mjs';
 
-let harness;
-before(async () => { harness = await startHarness(); });
-after(async () => { await harness?.close(); });
-
-async function openExample(page, file) {
-  await page.selectOption('#examples', file);
-  await page.waitForFunction((f) => window.__bambooApp.messages.text.startsWith('Opened'), file);
-  await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design);
-}
+const harness = useHarness();
 
 describe('the design app', () => {
   test('loads with no console errors and starts with a bare stick', async () => {

@@ -5,20 +5,13 @@
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { after, before, describe, test } from 'node:test';
-import { appState, openApp, root, saveArtifact, startHarness } from './harness.mjs';
+import { describe, test } from 'node:test';
+import { appState, openApp, openExample, root, saveArtifact, useHarness } from './harness.mjs';
 
 const kMinTriangles = 100;     // a hub with a bore and two slots has far more
 const kJoint_ms = 30000;       // manifold-3d loads on the first joint export
 
-let harness;
-before(async () => { harness = await startHarness(); });
-after(async () => { await harness?.close(); });
-
-async function openExample(page, file) {
-  await page.selectOption('#examples', file);
-  await page.waitForFunction(() => window.__bambooApp.messages.text.startsWith('Opened'));
-}
+const harness = useHarness();
 
 // opens the menu, clicks one item, returns the download
 async function exportBy(page, item) {
@@ -58,7 +51,7 @@ function assertMillimetreSvg(info, label) {
 describe('export', () => {
   test('each export downloads a file named after the design', async () => {
     const page = await openApp(harness);
-    await openExample(page, 'classic-two-blade.bamboo.json');
+    await openExample(page, 'classic-two-blade.bamboo.json', { flight: false });
     const kept = (await appState(page)).design;
 
     await page.click('#export');
@@ -89,7 +82,7 @@ describe('export', () => {
 
   test('the menu works from the keyboard, and Print opens the build sheet in a new window', async () => {
     const page = await openApp(harness);
-    await openExample(page, 'three-blade.bamboo.json');
+    await openExample(page, 'three-blade.bamboo.json', { flight: false });
     await page.focus('#export');
     await page.keyboard.press('ArrowDown');
     assert.equal(await page.evaluate(() => document.activeElement.id), 'export-wings');

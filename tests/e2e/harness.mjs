@@ -2,6 +2,7 @@
 // on a free port and Debian's Chromium driven by playwright-core (see TOOLCHAIN.md).
 import fs from 'node:fs';
 import path from 'node:path';
+import { after, before } from 'node:test';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { startServer } from '../../scripts/serve.mjs';
@@ -30,6 +31,15 @@ export async function startHarness() {
   };
 }
 
+/// One harness for the calling test file: started before its tests, closed after them. The
+/// object is filled in by the before hook, so use it inside tests only.
+export function useHarness() {
+  const harness = {};
+  before(async () => { Object.assign(harness, await startHarness()); });
+  after(async () => { await harness.close?.(); });
+  return harness;
+}
+
 /// Opens the app in a fresh context (its own localStorage) and waits until it is ready.
 /// `page.errors` collects console errors and uncaught exceptions.
 export async function openApp(harness, { width = 1366, height = 768, context = null } = {}) {
@@ -45,6 +55,16 @@ export async function openApp(harness, { width = 1366, height = 768, context = n
 
 export async function waitReady(page) {
   await page.waitForFunction(() => window.__bambooApp?.ready === true, null, { timeout: 15000 });
+}
+
+/// Chooses an example from the menu and waits until it is open and, unless `flight` is
+/// false, until its flight has been computed.
+export async function openExample(page, file, { flight = true } = {}) {
+  await page.selectOption('#examples', file);
+  await page.waitForFunction(() => window.__bambooApp.messages.text.startsWith('Opened'));
+  if (flight) {
+    await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design);
+  }
 }
 
 /// The app's state as plain JSON (design, selection, a digest of the last flight).

@@ -2,21 +2,13 @@
 // the page responsive, a changed design as one undoable edit, Cancel leaving the design as
 // it was. Assertions read the app's exposed state (window.__bambooApp) and the DOM.
 import assert from 'node:assert/strict';
-import { after, before, describe, test } from 'node:test';
-import { appState, openApp, startHarness } from './harness.mjs';
+import { describe, test } from 'node:test';
+import { appState, openApp, openExample, useHarness } from './harness.mjs';
 
 const kCenterTol_m = 0.0005;   // issue 4: COM within 0.5 mm of the stick
 const kRun_ms = 30000;         // generous: the run takes about a second on this machine
 
-let harness;
-before(async () => { harness = await startHarness(); });
-after(async () => { await harness?.close(); });
-
-async function openExample(page, file) {
-  await page.selectOption('#examples', file);
-  await page.waitForFunction(() => window.__bambooApp.messages.text.startsWith('Opened'));
-  await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design);
-}
+const harness = useHarness();
 
 // records every stage text and progress value the page shows
 async function watchProgress(page) {

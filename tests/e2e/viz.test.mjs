@@ -2,12 +2,10 @@
 // demo page (web/viz-demo.html), which simulates the example designs in wasm: issue 3,
 // items 4 and 5. Checks the modules' contracts; screenshots are saved as artifacts.
 import assert from 'node:assert/strict';
-import { after, before, describe, test } from 'node:test';
-import { saveArtifact, startHarness } from './harness.mjs';
+import { describe, test } from 'node:test';
+import { saveArtifact, useHarness } from './harness.mjs';
 
-let harness;
-before(async () => { harness = await startHarness(); });
-after(async () => { await harness?.close(); });
+const harness = useHarness();
 
 async function openDemo({ width = 1366, height = 768, deviceScaleFactor = 1 } = {}) {
   const page = await harness.browser.newPage({ viewport: { width, height }, deviceScaleFactor });
