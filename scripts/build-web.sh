@@ -19,6 +19,7 @@ mkdir -p dist/vendor/manifold-3d  # the joint export's CSG (web/app/export.mjs)
 cp node_modules/manifold-3d/manifold.js node_modules/manifold-3d/manifold.wasm dist/vendor/manifold-3d/
 cp -r data/designs dist/data/
 [ -d data/aero ] && cp -r data/aero dist/data/
+cp -r data/flights dist/data/  # the Calibrate panel's example flights
 
 # copy the three.js addons the app imports ('three/addons/...'), with their relative imports
 node --input-type=module - <<'EOF'

@@ -30,7 +30,7 @@ function summaryText(design, result) {
 export function createLive(parts) {
   const { bamboo, graph, editor, panel, summary } = parts;
   let { view3d } = parts;
-  const cache = new WeakMap();  // design -> { mass, result, problem }, so "before" is not re-run
+  let cache = new WeakMap();  // design -> { mass, result, problem }, so "before" is not re-run
   const timings = [];
   let frame = 0;
   const live = { last: null, timings, updates: 0 };  // timings: [{ total_ms, simulate_ms, samples }]
@@ -84,5 +84,10 @@ export function createLive(parts) {
     if (live.last?.mass) view3d.setDesign(live.last.design, live.last.mass);
   };
   live.updateNow = updateNow;
+  /// Forgets every flight and redraws: the session's coefficient model has changed.
+  live.refresh = () => {
+    cache = new WeakMap();
+    live.request();
+  };
   return live;
 }

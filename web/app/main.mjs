@@ -4,6 +4,7 @@
 // file that does not validate leaves the last good design in place.
 import { loadBrokenText, loadSavedText, saveDesign, setAsideBroken } from './autosave.mjs';
 import { addWing, duplicateWing, newDesign, removeWing, repeatAround, setWingField } from './design-ops.mjs';
+import { createCalibrate } from './calibrate.mjs';
 import { createEditor } from './editor.mjs';
 import { createExport } from './export.mjs';
 import { loadEngine, messageOf } from './engine.mjs';
@@ -152,6 +153,10 @@ async function start() {
     bamboo, graph: optimize.graph(graph), view3d, editor, panel, summary: $('flight-summary'),
     state: () => ({ current: history.current, committed: history.committed, selected }),
   });
+  // issue 6: the Calibrate panel; switching the air model re-runs every flight
+  const calibrate = bamboo && createCalibrate({
+    slot: $('slot-calibrate'), bamboo, messages, dataBase, onAeroChange: () => live.refresh(),
+  });
 
   // every change redraws; every recorded change is autosaved
   history.onChange((design, kind) => {
@@ -273,6 +278,7 @@ async function start() {
     editor,
     messages,
     optimize,
+    calibrate,
     get design() { return history.current; },
     get selected() { return selected; },
     get lastResult() { return live.last?.result ?? null; },

@@ -128,7 +128,9 @@ export function createOptimize({ slot, bamboo, history, commit, messages }) {
     showRunning(true);
     label.textContent = 'Starting…';
     try {
-      ensureWorker().postMessage({ type: 'optimize', design });
+      // the session's air model, so a learned one (Calibrate) is what the optimiser flies
+      const aero = bamboo ? bamboo.aeroInfo().json : undefined;
+      ensureWorker().postMessage({ type: 'optimize', design, aero });
     } catch (err) {
       fail(messageOf(err));
     }

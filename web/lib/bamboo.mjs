@@ -19,6 +19,9 @@ export const LAUNCH_DEFAULTS = Object.freeze({
   elements_per_wing: 10,
 });
 
+/** `bamboo fit`'s default centre count (core FitOptions) and the range it accepts. */
+export const FIT_DEFAULTS = Object.freeze({ centers: 8, centersRange: Object.freeze([1, 64]) });
+
 // the ranges `bamboo simulate` accepts (core/cli/cmd_simulate.cpp), so that one call stays
 // short and finite: a drag redraw must never hang the page
 const LIMITS = {
@@ -38,6 +41,11 @@ function designText(design) {
   if (typeof design === 'string') return design;
   if (design && typeof design === 'object') return JSON.stringify(design);
   throw new TypeError('design: expected the *.bamboo.json text or object');
+}
+
+function flightsText(text) {
+  if (typeof text !== 'string') throw new TypeError('flights: expected the text of a *.flights.json or .csv file');
+  return text;
 }
 
 function checkNumber(name, value, [min, max], { integer = false } = {}) {
@@ -184,6 +192,50 @@ export class Bamboo {
   /** The joint as CSG primitives with placements (JSON text). */
   jointPlan(design, options = {}) {
     return unwrap(this.#fabricate('jointPlan')(designText(design), optionsText(options)));
+  }
+
+  /**
+   * Reads a flights file (*.flights.json text, or the CSV import with csv: true) and returns
+   * {name, source, synthetic, flights: [{name, role, design_name, snapshots}], designs}.
+   * Designs named by path come from `designs` ({path as written in the file: design text})
+   * or, when missing there, from `await loadDesign(path)`; the returned `designs` holds every
+   * one, for fitFlights. Throws the core's message, naming the field (or line and column).
+   */
+  async readFlights(text, { csv = false, designs = {}, loadDesign = null } = {}) {
+    const files = { ...designs };
+    // each round succeeds, fails, or loads one more design: at most one round per path
+    for (;;) {
+      const result = this.#module.readFlights(flightsText(text), checkBool('csv', csv), files);
+      const path = result?.missing_design;
+      if (!path || !loadDesign) return { ...unwrap(result), designs: files };
+      const design = await loadDesign(path);
+      if (typeof design !== 'string') throw new Error(`design file "${path}": could not be loaded`);
+      files[path] = design;
+    }
+  }
+
+  /**
+   * Fits the coefficients (paper 5.3) to the training flights of a flights file (options csv
+   * and designs as for readFlights). onProgress({stage, centers, evaluations, misfit,
+   * fraction}) may return false to stop early with the best model so far (cancelled: true).
+   * Returns {aero (*.aero.json text), name, cancelled, centers, evaluations, stages, totals,
+   * flights: [{name, role, design_name, misfit_default, misfit_fitted, noise_level, t_s,
+   * measured, default, fitted, curve_default, curve_fitted}]}: measured, default and fitted
+   * hold height_m, speed_m_s and spin_rad_s at each snapshot time t_s (NaN = not measured);
+   * a curve is {t (from the first snapshot), height_m, spin_rad_s, ...} as simulate gives.
+   */
+  fitFlights(text, { csv = false, designs = {}, centers = FIT_DEFAULTS.centers, onProgress = null } = {}) {
+    checkNumber('centers', centers, FIT_DEFAULTS.centersRange, { integer: true });
+    // the core reads the callback's return value; a throwing callback cancels instead of
+    // unwinding through the wasm call
+    const report = (p) => {
+      try {
+        return onProgress ? onProgress(p) !== false : true;
+      } catch {
+        return false;
+      }
+    };
+    return unwrap(this.#module.fitFlights(flightsText(text), checkBool('csv', csv), designs, centers, report));
   }
 
   /** The wasm heap's current size in bytes (it grows, never shrinks). */
