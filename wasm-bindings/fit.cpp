@@ -24,6 +24,7 @@
 #include "bamboo/io.h"
 #include "convert.h"
 #include "guarded.h"
+#include "js_progress.h"
 
 namespace {
 
@@ -33,27 +34,22 @@ using emscripten::val;
 
 constexpr double kCurveInterval_s = 0.02;  // spacing of the drawn flight curves
 
-// "centre k of K" stages: each new stage is one more centre
-class FitProgress final : public bamboo::ProgressSink {
+// "centre k of K" stages: each new stage is one more centre; the cost is the misfit
+class FitProgress final : public bamboo::wasm::JsProgress {
  public:
-  explicit FitProgress(val callback) : callback_(std::move(callback)) {}
-  bool report(const bamboo::Progress& p) override {
+  using JsProgress::JsProgress;
+
+ protected:
+  void add_fields(const bamboo::Progress& p, val& progress) override {
     if (p.stage != stage_) {
       stage_ = p.stage;
       ++centers_;
     }
-    if (callback_.isUndefined() || callback_.isNull()) return true;
-    val progress = val::object();
-    progress.set("stage", p.stage);
     progress.set("centers", centers_);
-    progress.set("evaluations", p.evaluations);
     progress.set("misfit", p.cost);
-    progress.set("fraction", p.fraction);
-    return !callback_(progress).isFalse();
   }
 
  private:
-  val callback_;
   std::string stage_;
   int centers_ = 0;
 };

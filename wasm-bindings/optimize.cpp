@@ -14,6 +14,7 @@
 #include "bamboo/optimize.h"
 #include "convert.h"
 #include "guarded.h"
+#include "js_progress.h"
 
 namespace {
 
@@ -22,24 +23,6 @@ using bamboo::wasm::FlightArrays;
 using bamboo::wasm::flight_value;
 using bamboo::wasm::guarded;
 using emscripten::val;
-
-class CallbackProgress final : public bamboo::ProgressSink {
- public:
-  explicit CallbackProgress(val callback) : callback_(std::move(callback)) {}
-  bool report(const bamboo::Progress& p) override {
-    if (callback_.isUndefined() || callback_.isNull()) return true;
-    val progress = val::object();
-    progress.set("stage", p.stage);
-    progress.set("iteration", p.iteration);
-    progress.set("evaluations", p.evaluations);
-    progress.set("cost", p.cost);
-    progress.set("fraction", p.fraction);
-    return !callback_(progress).isFalse();
-  }
-
- private:
-  val callback_;
-};
 
 // the names of `bamboo optimize`'s report
 val terms_value(const bamboo::CostTerms& c) {
@@ -65,7 +48,7 @@ val optimize_design(const std::string& design_text, const std::string& aero_text
     const bamboo::Design design = bamboo::read_design_json(design_text);
     const bamboo::CoefficientTable table(aero_text.empty() ? bamboo::default_aero_model()
                                                            : bamboo::read_aero_json(aero_text));
-    CallbackProgress progress(on_progress);
+    bamboo::wasm::JsProgress progress(on_progress);
     const bamboo::OptimizeResult r = bamboo::optimize_design(design, table, {}, &progress);
     val stages = val::array();
     for (std::size_t i = 0; i < r.stages.size(); ++i) {
