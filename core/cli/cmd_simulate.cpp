@@ -1,6 +1,7 @@
 // `bamboo simulate DESIGN [...]` (DESIGN.md "The bamboo command"): the flight of paper
 // eqs. 5-6 from the paper's hand launch (paper 3: 160 rad/s about the stick, tilted 5
 // degrees, centre of mass 1.5 m above the ground, at rest), sampled for plotting.
+#include <algorithm>
 #include <cmath>
 
 #include "bamboo/error.h"
@@ -39,12 +40,13 @@ int run(const Args& args) {
   settings.duration_s = number_within(args, "duration", settings.duration_s, 1e-3, 600.0);
   settings.dt_s = number_within(args, "dt", settings.dt_s, 1e-6, 0.05);
   settings.tolerance = number_within(args, "tolerance", settings.tolerance, 1e-12, 1e-2);
-  settings.sample_interval_s =
-      number_within(args, "sample-interval", settings.sample_interval_s, 1e-6, settings.duration_s);
+  // the default spacing shrinks to a shorter flight; a given one must fit inside it
+  settings.sample_interval_s = number_within(
+      args, "sample-interval", std::min(settings.sample_interval_s, settings.duration_s), 1e-6, settings.duration_s);
   if (settings.duration_s / settings.dt_s > kMaxSteps) {
     throw InputError("--dt: too small for --duration, at most 1e7 steps");
   }
-  if (settings.duration_s / std::max(settings.sample_interval_s, settings.dt_s) > kMaxSamples) {
+  if (settings.duration_s / settings.sample_interval_s > kMaxSamples) {
     throw InputError("--sample-interval: too small for --duration, at most 1e6 samples");
   }
   settings.aerodynamics = !args.has("no-aero");
@@ -72,7 +74,7 @@ int run(const Args& args) {
 
 const Registration kSimulate{
     {"simulate",
-     "simulate DESIGN [--aero F] [--duration 10] [--dt 0.01] [--tolerance 1e-7] [--omega 160] "
+     "simulate DESIGN [--aero F] [--duration 10] [--dt 0.01] [--tolerance 1e-6] [--omega 160] "
      "[--tilt-deg 5] [--height 1.5] "
      "[--no-aero] [--no-gravity] [--elements 10] [--sample-interval 0.01]",
      "The flight from the paper's hand launch: spin --omega rad/s about the stick, tilted "

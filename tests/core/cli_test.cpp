@@ -139,6 +139,15 @@ TEST(CliTest, ForcesSumTheElementTable) {
   EXPECT_GT(j["force_N"][1].get<double>(), 0.0) << "spinning with +Y gives thrust";
 }
 
+// a flight shorter than the default 10 ms sample spacing is sampled at its start and end
+TEST(CliTest, SimulateShorterThanTheDefaultSampleSpacing) {
+  const CliRun run = bamboo_cli({"simulate", kClassic, "--duration", "0.005"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Json j = run.json();
+  ASSERT_EQ(j["trajectory"].size(), 2u);
+  EXPECT_EQ(j["trajectory"][1]["t"].get<double>(), 0.005);
+}
+
 TEST(CliTest, SimulateNoAeroIsFreeFall) {
   constexpr double kFallTol_m = 1e-9;  // RK4 is exact for constant acceleration
   const CliRun run = bamboo_cli(

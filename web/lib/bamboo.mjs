@@ -76,6 +76,10 @@ function simulateOptions(defaults, opts) {
   const unknown = Object.keys(opts).filter((k) => !(k in defaults));
   if (unknown.length) throw new Error(`simulate: unknown option ${unknown.join(', ')}`);
   const o = { ...defaults, ...opts };
+  // the default spacing shrinks to a shorter flight; a given one must fit inside it
+  if (!('sample_interval_s' in opts) && Number.isFinite(o.duration_s)) {
+    o.sample_interval_s = Math.min(o.sample_interval_s, o.duration_s);
+  }
   for (const key of ['duration_s', 'dt_s', 'tolerance', 'omega_rad_s', 'tilt_deg', 'height_m']) {
     checkNumber(key, o[key], LIMITS[key]);
   }
@@ -89,7 +93,7 @@ function simulateOptions(defaults, opts) {
   if (o.duration_s / o.dt_s > MAX_STEPS) {
     throw new Error(`dt_s: too small for duration_s, at most ${MAX_STEPS} steps`);
   }
-  if (o.duration_s / Math.max(o.sample_interval_s, o.dt_s) > MAX_SAMPLES) {
+  if (o.duration_s / o.sample_interval_s > MAX_SAMPLES) {
     throw new Error(`sample_interval_s: too small for duration_s, at most ${MAX_SAMPLES} samples`);
   }
   return o;
