@@ -99,6 +99,21 @@ describe('calibrate', () => {
     // the coefficients file downloads
     const [file] = await Promise.all([page.waitForEvent('download'), page.click('#calibrate-download')]);
     assert.equal(file.suggestedFilename(), 'learned-air.aero.json');
+
+    // a reload keeps flying with the learned model until the user goes back to the standard
+    await page.check('input[name=calibrate-model][value=learned]');
+    await page.reload();
+    await page.waitForFunction(() => window.__bambooApp?.live.last?.design === window.__bambooApp.design);
+    assert.equal(await page.evaluate(() => window.__bambooApp.calibrate.state.using), 'learned');
+    assert.equal(await page.evaluate(() => window.__bambooApp.bamboo.aeroInfo().kind), 'rbf');
+    assert.equal(await page.isVisible('#calibrate-kept'), true);
+    assert.deepEqual(await flightDigest(page), learned);
+    updates = (await appState(page)).updates;
+    await page.click('#calibrate-forget');
+    await redrawn(page, updates);
+    assert.deepEqual(await flightDigest(page), standard);
+    assert.equal(await page.isHidden('#calibrate-kept'), true);
+    assert.equal(await page.evaluate(() => localStorage.getItem('bamboo-copter.learned-aero.v1')), null);
     assert.deepEqual(page.errors, []);
     await page.context().close();
   });

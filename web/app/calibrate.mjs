@@ -10,6 +10,7 @@
 // thrown away and a fresh one serves the next run.
 import { createCalibrateChart } from './calibrate-chart.mjs';
 import { messageOf } from './engine.mjs';
+import { forgetLearnedAero, loadLearnedAero, saveLearnedAero } from './autosave.mjs';
 import { download } from './files.mjs';
 
 export const kDefaultCenters = 3;  // a few seconds in the browser; `bamboo fit` uses 8
@@ -21,6 +22,9 @@ const kTemplate = `
   <h2 id="calibrate-title">Calibrate with real flights</h2>
   <p class="muted">Film a few flights and write down what you saw. The computer then learns how
     the air pushes on the wings, so that the flight graph matches real life better.</p>
+  <p class="calibrate-kept" id="calibrate-kept" hidden>The flight graph uses the air model you
+    learned earlier (kept in this browser).
+    <button type="button" id="calibrate-forget">Use the standard air model</button></p>
   <div class="button-row">
     <button type="button" id="calibrate-example">Try the example flights</button>
     <button type="button" id="calibrate-open"
@@ -293,6 +297,9 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
       bamboo.setAero(null);
     }
     state.using = kind;
+    if (kind === 'learned') saveLearnedAero(state.result.aero);
+    else forgetLearnedAero();
+    $('kept').hidden = true;
     slot.querySelector(`input[name=calibrate-model][value=${kind}]`).checked = true;
     onAeroChange();
     if (!quiet) {
@@ -318,6 +325,21 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
     download('learned-air.aero.json', state.result.aero + '\n');
     messages.note('Saved as learned-air.aero.json in your downloads.');
   });
+
+  $('forget').addEventListener('click', () => useModel('standard'));
+
+  // a model learned on an earlier visit is used again until the user goes back to the standard
+  const kept = loadLearnedAero();
+  if (kept) {
+    try {
+      bamboo.setAero(kept);
+      state.using = 'learned';
+      $('kept').hidden = false;
+      onAeroChange();
+    } catch {
+      forgetLearnedAero();  // a file this version cannot read: the standard model stays
+    }
+  }
 
   return { loadExample, start, cancel, useModel, state };
 }
