@@ -209,15 +209,10 @@ double crossing_time(double t0, double h, double a, double b, double threshold) 
 // the time in [t0, t0 + h] where a height going from a (rate da) to b (rate db) reaches 0,
 // on the cubic Hermite through both ends: exact for a fall under gravity alone
 double touchdown_time(double t0, double h, double a, double da, double b, double db) {
-  const auto height = [&](double u) {
-    const double u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * h * da + (-2 * u3 + 3 * u2) * b +
-           (u3 - u2) * h * db;
-  };
-  double lo = 0.0, hi = 1.0;  // height(lo) > 0 >= height(hi)
+  double lo = 0.0, hi = 1.0;  // the height is > 0 at lo and <= 0 at hi
   for (int k = 0; k < 60 && hi - lo > 1e-12; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (height(mid) > 0.0 ? lo : hi) = mid;
+    (hermite(a, da, b, db, h, mid) > 0.0 ? lo : hi) = mid;
   }
   return t0 + hi * h;
 }
