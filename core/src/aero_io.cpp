@@ -67,21 +67,6 @@ std::string string_member(const Json& object, const std::string& key, const std:
   return text;
 }
 
-void check_header(const Json& root) {
-  if (!root.is_object()) {
-    throw InputError(std::string("aero: expected a JSON object, got ") + type_name(root));
-  }
-  const Json& format = member(root, "format", "format");
-  if (!format.is_string() || format.get<std::string>() != kFormat) {
-    throw InputError(std::string("format: expected \"") + kFormat + "\"");
-  }
-  const Json& version = member(root, "version", "version");
-  if (!version.is_number_integer() || version.get<long long>() != kVersion) {
-    throw InputError("version: unsupported " + version.dump() + " (this reader knows version " +
-                     std::to_string(kVersion) + ")");
-  }
-}
-
 void read_reynolds_range(const Json& root, AeroModel& model) {
   const Json& range = member(root, "reynolds_range", "reynolds_range");
   if (!range.is_array() || range.size() != 2) {
@@ -161,7 +146,7 @@ double finite(double x, const std::string& path) {
 
 AeroModel read_aero_json(const std::string& text) {
   const Json root = json_read::parse(text);
-  check_header(root);
+  json_read::check_header(root, kFormat, "aero");
 
   AeroModel model;
   model.name = string_member(root, "name", "name", kMaxNameBytes);

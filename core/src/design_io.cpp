@@ -82,23 +82,6 @@ Json unknown_members(const Json& object, std::initializer_list<const char*> know
   return extra;
 }
 
-void check_header(const Json& root) {
-  if (!root.is_object()) {
-    throw InputError(std::string("design: expected a JSON object, got ") + type_name(root));
-  }
-  const Json& format = member(root, "format", "format");
-  if (!format.is_string() || format.get<std::string>() != kFormat) {
-    throw InputError(std::string("format: expected \"") + kFormat + "\"");
-  }
-  const Json& version = member(root, "version", "version");
-  if (!version.is_number())
-    throw InputError(std::string("version: not a number, got ") + type_name(version));
-  if (!version.is_number_integer() || version.get<long long>() != kVersion) {
-    throw InputError("version: unsupported " + version.dump() + " (this reader knows version " +
-                     std::to_string(kVersion) + ")");
-  }
-}
-
 Wing read_wing(const Json& value, const std::string& path) {
   if (!value.is_object()) throw InputError(path + ": expected an object, got " + type_name(value));
   Wing wing;
@@ -211,7 +194,7 @@ void merge_unknown(Json& target, const Json& extra) {
 
 Design read_design_json(const std::string& text) {
   const Json root = json_read::parse(text);
-  check_header(root);
+  json_read::check_header(root, kFormat, "design");
 
   Design design;
   if (root.contains("name")) {

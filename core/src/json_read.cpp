@@ -107,10 +107,13 @@ std::string field(const std::string& path, const std::string& key) {
 
 void check_header(const Json& root, const std::string& format, const std::string& what) {
   if (!root.is_object()) throw InputError(what + ": expected a JSON object, got " + type_name(root));
-  const auto it = root.find("format");
-  if (it == root.end() || *it != format) throw InputError("format: expected \"" + format + "\"");
+  const Json& given = member(root, "format", "format");
+  if (!given.is_string() || given.get<std::string>() != format) {
+    throw InputError("format: expected \"" + format + "\"");
+  }
   const Json& version = member(root, "version", "version");
-  if (!version.is_number() || version.get<double>() != 1.0) {
+  if (!version.is_number()) throw InputError(std::string("version: not a number, got ") + type_name(version));
+  if (!version.is_number_integer() || version.get<long long>() != 1) {
     throw InputError("version: unsupported " + version.dump() + " (this reader knows version 1)");
   }
 }
