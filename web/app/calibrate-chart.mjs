@@ -2,6 +2,7 @@
 // against time. Dots are what was measured (filmed); the dashed grey line ("standard") is the
 // flight the simulator predicts from the first snapshot with the standard air model, the
 // solid line ("learned") the one with the learned model. The backing store follows the element's size (ResizeObserver).
+import { decimalsOf } from './tick-labels.mjs';
 
 const kFont = '12px system-ui, sans-serif';
 const kInk = '#1f2933';
@@ -129,11 +130,6 @@ function drawGrid(ctx, box, value, X, Y, { time, title, color }) {
   ctx.textBaseline = 'bottom';
   ctx.font = `bold ${kFont}`;
   ctx.fillText(title, box.x0, box.y0 - 3);
-}
-
-// digits after the point that a step needs (0.25 -> 2, 0.5 -> 1, 50 -> 0)
-function decimalsOf(step) {
-  return Math.max(0, (String(step).split('.')[1] ?? '').length);
 }
 
 function strokeCurve(ctx, t, v, X, Y, color, dash) {

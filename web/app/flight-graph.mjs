@@ -2,6 +2,7 @@
 // right-hand axis, and a red X where the stick passes 30 degrees of tilt. Redrawn on every
 // pointermove while a wing is dragged, so draw() only strokes paths and text: the canvas
 // backing store is resized by the ResizeObserver, never inside draw().
+import { decimalsOf } from './tick-labels.mjs';
 
 const kFont = '12px system-ui, sans-serif';
 const kFontBold = 'bold 13px system-ui, sans-serif';
@@ -90,10 +91,6 @@ function niceStep(span, count) {
   const power = 10 ** Math.floor(Math.log10(raw));
   const f = raw / power;
   return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * power;
-}
-
-function decimals(step) {
-  return Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
 }
 
 function drawFlights(ctx, w, h, flights) {
@@ -186,7 +183,7 @@ function drawAxes(ctx, plot, ax, steps, X, YH, YS) {
   // time ticks and vertical grid
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
-  const td = decimals(steps.tStep);
+  const td = decimalsOf(steps.tStep);
   ctx.strokeStyle = kGrid;
   ctx.beginPath();
   for (let k = 0; k * steps.tStep <= ax.t1 + 1e-9; k++) {
@@ -198,7 +195,7 @@ function drawAxes(ctx, plot, ax, steps, X, YH, YS) {
   // height ticks and horizontal grid
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
-  const hd = decimals(steps.hStep);
+  const hd = decimalsOf(steps.hStep);
   for (let v = ax.h0; v <= ax.h1 + 1e-9; v += steps.hStep) {
     const y = Math.round(YH(v)) + 0.5;
     ctx.moveTo(plot.x0, y);
@@ -210,7 +207,7 @@ function drawAxes(ctx, plot, ax, steps, X, YH, YS) {
   // spin ticks on the right, in the spin colour
   ctx.textAlign = 'left';
   ctx.fillStyle = kSpinColor;
-  const sd = decimals(steps.sStep);
+  const sd = decimalsOf(steps.sStep);
   for (let v = ax.s0; v <= ax.s1 + 1e-9; v += steps.sStep) {
     ctx.fillText(v.toFixed(sd), plot.x1 + 6, Math.round(YS(v)) + 0.5);
   }
