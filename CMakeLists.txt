@@ -33,16 +33,19 @@ else()
   find_package(Threads REQUIRED)
 endif()
 
-file(GLOB BAMBOO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp)
+# core/src holds one folder per stage of the pipeline (README, "What is where")
+file(GLOB_RECURSE BAMBOO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp)
 # g++ keeps a select whose operands may raise floating-point exceptions as a branch unless told
 # they need not trap; clang (and so Emscripten) assumes so by default. Values are unchanged.
-# With it g++ vectorises the element loop's batches (core/src/forces.cpp).
+# With it g++ vectorises the element loop's batches (core/src/model/forces.cpp).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/src/forces.cpp
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/src/model/forces.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 endif()
 add_library(bamboo_core STATIC ${BAMBOO_CORE_SOURCES})
 target_include_directories(bamboo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+# the internal headers, named by folder ("io/json_read.h")
+target_include_directories(bamboo_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/src)
 target_link_libraries(bamboo_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt)
 if(NOT EMSCRIPTEN)
   target_link_libraries(bamboo_core PUBLIC Threads::Threads)

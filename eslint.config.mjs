@@ -4,7 +4,8 @@ import js from '@eslint/js';
 import globals from 'globals';
 
 export default [
-  { ignores: ['build/', 'dist/', 'node_modules/', 'web/wasm/', 'tests/e2e/artifacts/'] },
+  // web/vendor holds third-party code kept as its authors wrote it
+  { ignores: ['build/', 'dist/', 'node_modules/', 'web/wasm/', 'web/vendor/', 'tests/e2e/artifacts/'] },
   js.configs.recommended,
   {
     files: ['**/*.mjs', '**/*.js'],

@@ -10,9 +10,9 @@ set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${BAMBOO_WASM_HOST_INCLUDE})
 
 file(GLOB BAMBOO_WASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# the fabrication exports are bound once the core implements them (core/src/fabricate*.cpp);
+# the fabrication exports are bound once the core implements them (core/src/fabricate/);
 # until then the friendly module reports them as not built
-file(GLOB BAMBOO_CORE_FABRICATE CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/fabricate*.cpp)
+file(GLOB BAMBOO_CORE_FABRICATE CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/fabricate/*.cpp)
 if(NOT BAMBOO_CORE_FABRICATE)
   list(REMOVE_ITEM BAMBOO_WASM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fabricate.cpp)
 endif()
@@ -27,7 +27,7 @@ target_link_libraries(bamboo_wasm PRIVATE bamboo_core)
 # 164 KB more code. Chromium and Node 20 run them.
 target_compile_options(bamboo_core PUBLIC -fwasm-exceptions)
 # WebAssembly SIMD (two doubles per instruction), for the element loop's batches
-# (core/src/forces.cpp); Chromium and Node 20 run it. Lane-wise IEEE arithmetic: the same
+# (core/src/model/forces.cpp); Chromium and Node 20 run it. Lane-wise IEEE arithmetic: the same
 # results as scalar code.
 target_compile_options(bamboo_core PUBLIC -msimd128)
 target_compile_options(bamboo_wasm PRIVATE -Wall -Wextra)
@@ -38,9 +38,8 @@ target_compile_options(bamboo_wasm PRIVATE -Wall -Wextra)
 # the link optimises for size (it measured no slower). Only the optimisation level differs
 # (no value-changing flags), so the results are the same; the native build is untouched.
 file(GLOB BAMBOO_WASM_COLD_SOURCES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/core/src/fabricate_*.cpp ${PROJECT_SOURCE_DIR}/core/src/*_io.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/json_read.cpp ${PROJECT_SOURCE_DIR}/core/src/validate.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/fit_report.cpp)
+  ${PROJECT_SOURCE_DIR}/core/src/fabricate/*.cpp ${PROJECT_SOURCE_DIR}/core/src/io/*.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/model/validate.cpp ${PROJECT_SOURCE_DIR}/core/src/fit/report.cpp)
 set_source_files_properties(${BAMBOO_WASM_COLD_SOURCES} TARGET_DIRECTORY bamboo_core
   PROPERTIES COMPILE_OPTIONS -Oz)
 set_source_files_properties(${BAMBOO_WASM_SOURCES} PROPERTIES COMPILE_OPTIONS -Oz)

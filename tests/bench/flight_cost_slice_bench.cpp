@@ -1,4 +1,4 @@
-// A 1-D slice of the flight goal's cost (core/src/optimize_flight.cpp) against the mounting
+// A 1-D slice of the flight goal's cost (core/src/optimize/flight_goal.cpp) against the mounting
 // angle of every wing of one design, as the README shows it: the flight with the goal's fixed
 // step, and the same cost from the step-size-controlled flight the graph shows, to see what
 // the fixed step buys. Then the roughness of both over a fine sweep: the largest second

@@ -1,4 +1,4 @@
-// The class cutting job's nesting (core/src/fabricate_nest.cpp, fabricate_class.cpp), checked
+// The class cutting job's nesting (core/src/fabricate/nest.cpp, fabricate/class_job.cpp), checked
 // geometrically on a class of 25 generated designs: every wing placed exactly once, inside
 // the sheet's margins, at least the gap from every other piece, congruent to its cut outline;
 // and bad settings or a piece too big for the sheet are refused with the field named.

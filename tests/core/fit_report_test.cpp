@@ -1,4 +1,4 @@
-// The fit as the CLI and the app report it (core/src/fit_report.cpp, docs/fit.md): option
+// The fit as the CLI and the app report it (core/src/fit/report.cpp, docs/fit.md): option
 // checks, flights split by role, the fitted model named from its provenance, every flight
 // compared under both models, and the curves drawn through the replayed snapshots.
 #include <gtest/gtest.h>

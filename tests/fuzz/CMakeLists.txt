@@ -11,9 +11,10 @@ set(BAMBOO_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-
 
 # the fitting is the one stage no target reaches
 set(BAMBOO_FUZZ_CORE_SOURCES ${BAMBOO_CORE_SOURCES})
-list(FILTER BAMBOO_FUZZ_CORE_SOURCES EXCLUDE REGEX "/fit_[^/]*\\.cpp$")
+list(FILTER BAMBOO_FUZZ_CORE_SOURCES EXCLUDE REGEX "/core/src/fit/")
 add_library(bamboo_core_fuzz STATIC ${BAMBOO_FUZZ_CORE_SOURCES})
 target_include_directories(bamboo_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
+target_include_directories(bamboo_core_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(bamboo_core_fuzz PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt
                       Threads::Threads)
 target_compile_options(bamboo_core_fuzz PRIVATE ${BAMBOO_FUZZ_FLAGS})

@@ -120,7 +120,7 @@ FitResult fit_aero(const std::vector<RecordedFlight>& training, const FitOptions
 /// threads 0..256.
 void validate(const FitOptions& options);
 
-// The fit as the CLI and the app report it (core/src/fit_report.cpp, docs/fit.md).
+// The fit as the CLI and the app report it (core/src/fit/report.cpp, docs/fit.md).
 
 /// Where a fitted model came from, for its name and source text and for refusals.
 struct FitProvenance {

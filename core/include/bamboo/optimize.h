@@ -71,7 +71,7 @@ enum class FlightSearch { kBobyqa, kCobyla, kDescent };
 /// "bobyqa", "cobyla" or "descent".
 const char* search_name(FlightSearch search);
 
-/// The flight goal (optimize_flight.cpp explains the cost and why it is smooth).
+/// The flight goal (optimize/flight_goal.cpp explains the cost and why it is smooth).
 struct FlightGoalSettings {
   double prefer_height = 0.5;     // 0: longest time aloft, 1: highest climb (the app's slider)
   double time_unit_s = 1.0;       // these two are worth the same to the cost
@@ -129,7 +129,7 @@ struct FlightStateSample {
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();
 };
 
-/// The fixed sample set S of eq. 15 (see optimize_quality.cpp for the choice): 28 x 3 = 84
+/// The fixed sample set S of eq. 15 (see optimize/quality.cpp for the choice): 28 x 3 = 84
 /// states around the paper's launch, the same count as the paper's captured snapshots.
 std::vector<FlightStateSample> flight_quality_samples();
 

@@ -93,7 +93,7 @@ export function setLanguage(lang) {
 
 /** The language remembered in this browser, else the browser's first one the app speaks. */
 export function preferredLanguage() {
-  let kept = null;
+  let kept;
   try {
     kept = localStorage.getItem(kStorageKey);
   } catch {

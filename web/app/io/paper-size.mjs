@@ -9,7 +9,7 @@ export const kPapers = Object.freeze(['a4', 'letter']);
 /** 'letter' for a US or Canadian locale (en-US, en-CA, fr-CA, es-US ...), else 'a4'. */
 export function paperForLocales(locales) {
   const first = locales.find((tag) => typeof tag === 'string' && tag.length > 0) ?? '';
-  let region = '';
+  let region;
   try {
     region = new Intl.Locale(first).region ?? '';  // 'en' alone names no country: A4
   } catch {
@@ -20,7 +20,7 @@ export function paperForLocales(locales) {
 
 /** The kept choice, or the browser locale's paper. */
 export function loadPaper() {
-  let kept = null;
+  let kept;
   try {
     kept = localStorage.getItem(kStorageKey);
   } catch {

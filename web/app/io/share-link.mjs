@@ -49,7 +49,7 @@ export function sharedDesignText(hash) {
     inflate.push(data, true);
   } catch (err) {
     if (total > kMaxDesignBytes) throw err;
-    throw new Error('the link is damaged or cut short (copy the whole link)');
+    throw new Error('the link is damaged or cut short (copy the whole link)', { cause: err });
   }
   const bytes = new Uint8Array(total);
   let at = 0;

@@ -119,7 +119,7 @@ export function createExport({ slot, bamboo, history, messages }) {
       loaded = await manifold;
     } catch (err) {
       manifold = null;  // the next click tries again
-      throw new Error(`the 3D geometry library could not be loaded (${messageOf(err)})`);
+      throw new Error(`the 3D geometry library could not be loaded (${messageOf(err)})`, { cause: err });
     }
     const { joint, wasm } = loaded;
     return joint.toBinaryStl(joint.jointMesh(wasm, plan), `${design.name ?? 'bamboo-copter'} joint`);

@@ -112,7 +112,7 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
     }
     if (!commit(reply.design)) return;  // commit says why
     const design = history.committed;
-    let before = null;
+    let before;
     try {
       before = bamboo ? bamboo.simulate(start) : null;
     } catch {

@@ -8,7 +8,7 @@ export async function loadEngine() {
   try {
     [api, factory] = await Promise.all([import('../../lib/bamboo.mjs'), import('../../wasm/bamboo_wasm.mjs')]);
   } catch (err) {
-    throw new Error(`the simulator's modules did not load: ${err.message}`);
+    throw new Error(`the simulator's modules did not load: ${err.message}`, { cause: err });
   }
   return await api.createBamboo(factory.default);
 }

@@ -1,0 +1,127 @@
+// Laying pieces out on a sheet and drawing them: shelf packing, paths and labels.
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+#include "fabricate/parts.h"
+
+namespace bamboo::fab {
+
+bool shelf_pack(std::vector<Item>& items, double x0, double y0, double width, double height,
+                double gap) {
+  std::vector<std::size_t> order(items.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return items[a].height_mm > items[b].height_mm;
+  });
+  double x = x0, y = y0, row_height = 0.0;
+  for (const std::size_t i : order) {
+    Item& item = items[i];
+    if (item.width_mm > width) return false;
+    // start a new row when this one is full
+    if (x > x0 && x + item.width_mm > x0 + width) {
+      y += row_height + gap;
+      x = x0;
+      row_height = 0.0;
+    }
+    if (y + item.height_mm > y0 + height) return false;
+    item.x_mm = x;
+    item.y_mm = y;
+    x += item.width_mm + gap;
+    row_height = std::max(row_height, item.height_mm);
+  }
+  return true;
+}
+
+std::string piece_path(const std::vector<Eigen::Vector2d>& piece, double left, double top) {
+  const Extent e = extent_of(piece);
+  std::ostringstream d;
+  for (std::size_t i = 0; i < piece.size(); ++i) {
+    d << (i == 0 ? "M " : " L ") << num(left + piece[i].x() - e.x_min) << ' '
+      << num(top + e.y_max - piece[i].y());
+  }
+  d << " Z";
+  return d.str();
+}
+
+std::string piece_label(const std::vector<Eigen::Vector2d>& piece, const LabelBox& label,
+                        double left, double top, const std::string& line1, const std::string& line2) {
+  const Extent e = extent_of(piece);
+  double x = 0.0, first_baseline = 0.0, font = label.font_mm;
+  if (label.fits) {
+    x = left + label.x - e.x_min;
+    first_baseline = top + e.y_max - label.y_center - 1.125 * font + 0.85 * font;
+  } else {
+    // under the piece, in the strip the layout reserved for it
+    font = 2.0;
+    x = left;
+    first_baseline = top + e.height() + 1.0 + 0.85 * font;
+  }
+  std::ostringstream s;
+  s << "<text x=\"" << num(x) << "\" y=\"" << num(first_baseline) << "\" font-size=\"" << num(font)
+    << "\">" << xml_escape(line1) << "</text>\n";
+  s << "<text x=\"" << num(x) << "\" y=\"" << num(first_baseline + 1.25 * font) << "\" font-size=\""
+    << num(font) << "\">" << xml_escape(line2) << "</text>\n";
+  return s.str();
+}
+
+namespace {
+
+// the length in bytes of the UTF-8 character that starts with `lead`
+std::size_t utf8_length(unsigned char lead) {
+  return lead < 0x80 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4;
+}
+
+}  // namespace
+
+double text_width_mm(const std::string& text, double font_mm) {
+  // em fractions a little above Arial's averages, so that estimated lines never overflow
+  constexpr double kLatin = 0.58, kWide = 1.0, kOther = 0.65;
+  double em = 0.0;
+  for (std::size_t i = 0; i < text.size(); i += utf8_length(static_cast<unsigned char>(text[i]))) {
+    const std::size_t n = utf8_length(static_cast<unsigned char>(text[i]));
+    // three-byte characters from U+2E80 on (kana, kanji, full-width forms) are a whole em
+    const bool wide = n >= 3 && static_cast<unsigned char>(text[i]) >= 0xE2 &&
+                      !(static_cast<unsigned char>(text[i]) == 0xE2 && static_cast<unsigned char>(text[i + 1]) < 0xBA);
+    em += n == 1 ? kLatin : wide ? kWide : kOther;
+  }
+  return em * font_mm;
+}
+
+std::vector<std::string> wrap(const std::string& text, double width_mm, double font_mm) {
+  std::vector<std::string> lines;
+  std::istringstream words(text);
+  std::string word, line;
+  auto fits = [&](const std::string& s) { return text_width_mm(s, font_mm) <= width_mm; };
+  while (words >> word) {
+    const std::string joined = line.empty() ? word : line + " " + word;
+    if (fits(joined)) {
+      line = joined;
+      continue;
+    }
+    if (!line.empty()) lines.push_back(line);
+    line.clear();
+    // a word wider than a line: split it between characters
+    for (std::size_t i = 0; i < word.size();) {
+      const std::size_t n = utf8_length(static_cast<unsigned char>(word[i]));
+      if (!line.empty() && !fits(line + word.substr(i, n))) {
+        lines.push_back(line);
+        line.clear();
+      }
+      line += word.substr(i, n);
+      i += n;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::string svg_text(double x, double y, double font_mm, const std::string& text,
+                     const std::string& extra) {
+  std::ostringstream o;
+  o << "<text x=\"" << num(x, 2) << "\" y=\"" << num(y, 2) << "\" font-size=\"" << num(font_mm, 2)
+    << "\"" << extra << ">" << xml_escape(text) << "</text>\n";
+  return o.str();
+}
+
+}  // namespace bamboo::fab

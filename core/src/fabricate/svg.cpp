@@ -1,0 +1,130 @@
+// Wing patterns for a laser cutter (paper 3, "Bamboo-Copter Fabrication"): every wing at
+// true size in millimetres, its root cut where the joint's slot floor is, laid out on one
+// sheet of the board with the stick length and a 10 mm calibration square.
+//
+// Colour conventions (the common ones of Epilog, Trotec, LightBurn and makerspace setups):
+//   cut      stroke #FF0000, stroke-width 0.01 mm (a hairline), no fill
+//   engrave  fill #000000, no stroke (raster engraving of the labels)
+// Pieces are drawn as seen from above (wing-local y, the leading direction, up the page),
+// so the face that faces up on the laser bed, and gets the engraving, is the wing's top face.
+#include <cmath>
+#include <sstream>
+
+#include "bamboo/error.h"
+#include "fabricate/parts.h"
+
+namespace bamboo {
+
+namespace {
+constexpr double kCalibration_mm = 10.0;
+constexpr double kInfoFont_mm = 3.0;
+constexpr double kLabelStrip_mm = 6.5;  // room under a piece whose label does not fit inside
+}  // namespace
+
+std::string export_wings_svg(const Design& design, const std::string& options_json) {
+  fab::Options options(options_json);
+  const JointDimensions dim = fab::read_joint_dimensions(design, options);
+  const double sheet_w = options.number("sheet_width_mm", 300.0, 50.0, 3000.0);
+  const double sheet_h = options.number("sheet_height_mm", 200.0, 50.0, 3000.0);
+  const double gap = options.number("spacing_mm", 3.0, 0.5, 50.0);
+  const double margin = options.number("margin_mm", 5.0, 0.0, 50.0);
+  const std::string material = options.text("material", "foam core board");
+  options.reject_unknown();
+  validate_design(design);
+
+  using fab::num;
+  const std::size_t n = design.wings.size();
+  const double thickness_mm = 1000.0 * design.board.thickness_m;
+
+  // the pieces as cut, each with its label inside (or under it when the wing is too small)
+  std::vector<std::vector<Eigen::Vector2d>> pieces;
+  std::vector<fab::LabelBox> labels;
+  std::vector<std::string> line1, line2;
+  std::vector<fab::Item> items;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Wing& wing = design.wings[j];
+    pieces.push_back(cut_outline_mm(wing, dim.root_cut_radius_mm));
+    if (pieces.back().size() < 3) {
+      throw InputError("wings[" + std::to_string(j) + "].outline_mm: nothing is left of the wing "
+                       "beyond the joint's slot floor at " + num(dim.root_cut_radius_mm, 1) + " mm");
+    }
+    line1.push_back(design.name.substr(0, 28) + " \u00b7 wing " + std::to_string(j + 1) + " of " +
+                    std::to_string(n) + " \u00b7 TOP FACE");
+    line2.push_back(fab::mounting_label(wing) + " \u00b7 leading edge \u2191");
+    const std::size_t chars = std::max(line1.back().size(), line2.back().size());
+    const fab::Extent e = fab::extent_of(pieces.back());
+    labels.push_back(fab::fit_label(pieces.back(), chars, 3.0, 1.2,
+                                    e.x_min + dim.slot_depth_mm + 1.0));
+    items.push_back({e.width(), e.height() + (labels.back().fits ? 0.0 : kLabelStrip_mm)});
+  }
+
+  // the notes: material, stick, joint, conventions
+  const std::vector<std::string> info = {
+      design.name + ": wings to laser-cut",
+      "Material: " + num(thickness_mm, 2) + " mm " + material + ", " + std::to_string(n) +
+          " wing" + (n == 1 ? "" : "s") + ", engraved face up = top face",
+      "Stick: cut a " + num(1000.0 * design.stick.diameter_m, 2) + " mm dowel to " +
+          num(1000.0 * design.stick.length_m, 1) + " mm; wings at " +
+          num(1000.0 * design.wing_height_m, 1) + " mm from its bottom end",
+      "Joint: print joint.stl (bore " + num(dim.bore_diameter_mm, 2) + " mm, slots " +
+          num(dim.slot_thickness_mm, 2) + " mm); push each wing in to its slot floor",
+      "Red hairline = cut, black = engrave. The square must measure 10 mm."};
+  std::size_t info_chars = 0;
+  for (const auto& line : info) info_chars = std::max(info_chars, line.size());
+  items.push_back({0.55 * kInfoFont_mm * info_chars, 1.3 * kInfoFont_mm * info.size()});
+  items.push_back({kCalibration_mm + 12.0, kCalibration_mm});
+
+  if (!fab::shelf_pack(items, margin, margin, sheet_w - 2 * margin, sheet_h - 2 * margin, gap)) {
+    double area = 0.0;
+    for (const auto& item : items) area += (item.width_mm + gap) * (item.height_mm + gap);
+    throw InputError("options.sheet_width_mm: the pieces do not fit on a " + num(sheet_w, 1) +
+                     " x " + num(sheet_h, 1) + " mm sheet (they need about " + num(area, 0) +
+                     " mm2 and each piece must fit across it); use a larger sheet");
+  }
+
+  std::ostringstream cut, engrave;
+  for (std::size_t j = 0; j < n; ++j) {
+    const fab::Item& it = items[j];
+    const double cut_area = std::abs(signed_area(pieces[j]));
+    const Wing& wing = design.wings[j];
+    const double design_area = 1e6 * wing.scale * wing.scale * std::abs(signed_area(wing.outline_m));
+    cut << "<path id=\"wing-" << j + 1 << "\" data-wing=\"" << j << "\" data-area-mm2=\""
+        << num(cut_area, 3) << "\" data-design-area-mm2=\"" << num(design_area, 3)
+        << "\" data-root-cut-mm=\"" << num(dim.root_cut_radius_mm, 4) << "\" d=\""
+        << fab::piece_path(pieces[j], it.x_mm, it.y_mm) << "\"/>\n";
+    engrave << fab::piece_label(pieces[j], labels[j], it.x_mm, it.y_mm, line1[j], line2[j]);
+  }
+  const fab::Item& notes = items[n];
+  for (std::size_t i = 0; i < info.size(); ++i) {
+    engrave << "<text x=\"" << num(notes.x_mm) << "\" y=\""
+            << num(notes.y_mm + (1.3 * i + 1.0) * kInfoFont_mm) << "\" font-size=\""
+            << num(kInfoFont_mm) << "\">" << fab::xml_escape(info[i]) << "</text>\n";
+  }
+  const fab::Item& square = items[n + 1];
+  const double sx = square.x_mm, sy = square.y_mm, s = kCalibration_mm;
+  cut << "<path id=\"calibration-square\" d=\"M " << num(sx) << ' ' << num(sy) << " L "
+      << num(sx + s) << ' ' << num(sy) << " L " << num(sx + s) << ' ' << num(sy + s) << " L "
+      << num(sx) << ' ' << num(sy + s) << " Z\"/>\n";
+  engrave << "<text x=\"" << num(sx + s + 1.5) << "\" y=\"" << num(sy + 0.5 * s + 1.0)
+          << "\" font-size=\"3\">10 mm</text>\n";
+
+  std::ostringstream svg;
+  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(sheet_w) << "mm\" height=\""
+      << num(sheet_h) << "mm\" viewBox=\"0 0 " << num(sheet_w) << ' ' << num(sheet_h) << "\">\n"
+      << "<title>" << fab::xml_escape(design.name) << ": wing patterns</title>\n"
+      << "<desc>Units: mm, 1 user unit = 1 mm. Cut: red #FF0000 hairline (0.01 mm) paths. "
+         "Engrave: black #000000 filled text, on the top face of each wing. Material: "
+      << num(thickness_mm, 2) << " mm " << fab::xml_escape(material)
+      << ". Wing roots are cut at " << num(dim.root_cut_radius_mm, 3)
+      << " mm from the stick axis to seat on the joint's slot floors. If your laser software "
+         "ignores text, convert it to paths first.</desc>\n"
+      << "<g id=\"cut\" fill=\"none\" stroke=\"#FF0000\" stroke-width=\"0.01\">\n"
+      << cut.str() << "</g>\n"
+      << "<g id=\"engrave\" fill=\"#000000\" stroke=\"none\" "
+         "font-family=\"Arial, Helvetica, sans-serif\">\n"
+      << engrave.str() << "</g>\n</svg>\n";
+  return svg.str();
+}
+
+}  // namespace bamboo
