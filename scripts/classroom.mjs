@@ -31,10 +31,16 @@ if (!Number.isInteger(port) || port < 0 || port > 65535) {
 }
 
 if (!args['no-prepare']) await prepareApp();
-const server = await startClassServer({ dbFile: args.db, port, host: args.host, cuttingJob: createCuttingJob });
+const server = await startClassServer({
+  dbFile: args.db,
+  port,
+  host: args.host,
+  cuttingJob: createCuttingJob,
+});
 const join = `${server.url}class/join.html`;
 console.log(`\nBamboo-copter class is running (database ${path.resolve(args.db)}).`);
-if (server.addresses.length === 0) console.log('This machine has no local network address: only this machine can join.');
+if (server.addresses.length === 0)
+  console.log('This machine has no local network address: only this machine can join.');
 console.log(`\nChildren open:   ${join}`);
 console.log(await QRCode.toString(join, { type: 'terminal', small: true }));
 console.log(`Class code:      ${server.classCode}`);

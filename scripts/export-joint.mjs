@@ -10,8 +10,15 @@ import { readFile, writeFile } from 'node:fs/promises';
 
 import { loadManifold, jointMesh, toBinaryStl, to3mf } from '../web/lib/joint.mjs';
 
-const NUMBERS = ['bore-clearance-mm', 'slot-clearance-mm', 'hub-wall-mm', 'socket-wall-mm',
-  'slot-depth-mm', 'launch-pad-hole-diameter-mm', 'circular-segments'];
+const NUMBERS = [
+  'bore-clearance-mm',
+  'slot-clearance-mm',
+  'hub-wall-mm',
+  'socket-wall-mm',
+  'slot-depth-mm',
+  'launch-pad-hole-diameter-mm',
+  'circular-segments',
+];
 const FLAGS = ['launch-pad-holes'];
 
 function parse(argv) {
@@ -49,15 +56,22 @@ try {
   const args = parse(process.argv.slice(2));
   const plan = JSON.parse(await planFor(args));
   const mesh = jointMesh(await loadManifold(), plan);
-  const bytes = args.output.toLowerCase().endsWith('.3mf') ? to3mf(mesh, plan.design_name)
+  const bytes = args.output.toLowerCase().endsWith('.3mf')
+    ? to3mf(mesh, plan.design_name)
     : toBinaryStl(mesh, plan.design_name);
   await writeFile(args.output, bytes);
   const d = plan.dimensions;
-  console.log(JSON.stringify({
-    output: args.output, triangles: mesh.triangles.length / 3, volume_mm3: mesh.volume_mm3,
-    bore_diameter_mm: d.bore_diameter_mm, height_mm: d.total_height_mm,
-    slot_thickness_mm: d.slot_thickness_mm, print: plan.print,
-  }));
+  console.log(
+    JSON.stringify({
+      output: args.output,
+      triangles: mesh.triangles.length / 3,
+      volume_mm3: mesh.volume_mm3,
+      bore_diameter_mm: d.bore_diameter_mm,
+      height_mm: d.total_height_mm,
+      slot_thickness_mm: d.slot_thickness_mm,
+      print: plan.print,
+    }),
+  );
 } catch (e) {
   console.error(`export-joint: ${e.message}`);
   process.exit(e.code === 'ENOENT' || !(e instanceof TypeError) ? 2 : 1);

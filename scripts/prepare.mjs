@@ -20,7 +20,9 @@ export async function prepareApp() {
   // debian packages first (instant when nothing is missing), then npm packages from the lock file
   run('bash', ['scripts/setup.sh', 'native', 'wasm']);
   const { devDependencies } = JSON.parse(fs.readFileSync(path.join(root, 'package.json'), 'utf8'));
-  const missing = Object.keys(devDependencies).filter((name) => !fs.existsSync(path.join(root, 'node_modules', name, 'package.json')));
+  const missing = Object.keys(devDependencies).filter(
+    (name) => !fs.existsSync(path.join(root, 'node_modules', name, 'package.json')),
+  );
   if (missing.length) run('npm', ['ci']);
   // build-wasm.sh is incremental: a second start with no source change costs a second or two
   run('bash', ['scripts/build-wasm.sh']);

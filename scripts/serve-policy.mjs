@@ -35,7 +35,8 @@ const baseHeaders = {
 // the Measure panel is a blob: URL). Inline <script>/<style> blocks of a page
 // are allowed by their hashes only (the import map, the demo page's script).
 function contentSecurityPolicy(inlineScripts = [], inlineStyles = []) {
-  const hashes = (blocks) => blocks.map((b) => `'sha256-${crypto.createHash('sha256').update(b).digest('base64')}'`);
+  const hashes = (blocks) =>
+    blocks.map((b) => `'sha256-${crypto.createHash('sha256').update(b).digest('base64')}'`);
   return [
     "default-src 'self'",
     ["script-src 'self' 'wasm-unsafe-eval'", ...hashes(inlineScripts)].join(' '),
@@ -66,6 +67,9 @@ function inlineBlocks(html, tag) {
 export function securityHeaders(html = '') {
   return {
     ...baseHeaders,
-    'Content-Security-Policy': contentSecurityPolicy(inlineBlocks(html, 'script'), inlineBlocks(html, 'style')),
+    'Content-Security-Policy': contentSecurityPolicy(
+      inlineBlocks(html, 'script'),
+      inlineBlocks(html, 'style'),
+    ),
   };
 }

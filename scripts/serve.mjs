@@ -116,7 +116,11 @@ async function serveFile(req, res, urlPath) {
     } finally {
       await handle.close().catch(() => {});
     }
-    res.writeHead(200, { ...headers, 'Content-Length': body.length, ...securityHeaders(body.toString('utf8')) });
+    res.writeHead(200, {
+      ...headers,
+      'Content-Length': body.length,
+      ...securityHeaders(body.toString('utf8')),
+    });
     return res.end(req.method === 'HEAD' ? undefined : body);
   }
   res.writeHead(200, { ...headers, 'Content-Length': size, ...securityHeaders() });
@@ -144,7 +148,7 @@ function hostAllowed(hostHeader, { host, port, allowedHosts }) {
   const accepted = new Set(allowedHosts.map((h) => h.toLowerCase()));
   for (const name of names) {
     accepted.add(`${name}:${port}`);
-    if (port === 80) accepted.add(name);  // browsers leave out the default port
+    if (port === 80) accepted.add(name); // browsers leave out the default port
   }
   return accepted.has(hostHeader.toLowerCase());
 }
@@ -160,7 +164,8 @@ function targetPath(target) {
 function makeHandler(options) {
   return async (req, res) => {
     try {
-      if (!hostAllowed(req.headers.host, options)) return send(res, 421, 'this server does not answer for that host name');
+      if (!hostAllowed(req.headers.host, options))
+        return send(res, 421, 'this server does not answer for that host name');
       const urlPath = targetPath(req.url);
       let url;
       try {
@@ -180,8 +185,14 @@ function makeHandler(options) {
 
 function listen(server, port, host) {
   return new Promise((resolve, reject) => {
-    const onError = (err) => { server.off('listening', onListening); reject(err); };
-    const onListening = () => { server.off('error', onError); resolve(); };
+    const onError = (err) => {
+      server.off('listening', onListening);
+      reject(err);
+    };
+    const onListening = () => {
+      server.off('error', onError);
+      resolve();
+    };
     server.once('error', onError);
     server.once('listening', onListening);
     server.listen(port, host);
@@ -193,13 +204,19 @@ function listen(server, port, host) {
 /// res, url)` is asked first and returns true when it answered (an API on the same server).
 /// Resolves with { url, port, close() }.
 export async function startServer({
-  port = 8080, host = '127.0.0.1', strictPort = false, tries = 20, allowedHosts = [], routes = null,
+  port = 8080,
+  host = '127.0.0.1',
+  strictPort = false,
+  tries = 20,
+  allowedHosts = [],
+  routes = null,
 } = {}) {
   const options = { host, port: 0, allowedHosts, routes };
   const server = http.createServer(makeHandler(options));
   // a request the HTTP parser cannot read gets a 400 and a closed connection
   server.on('clientError', (err, socket) => {
-    if (socket.writable && !socket.destroyed) socket.end('HTTP/1.1 400 Bad Request\r\nConnection: close\r\nContent-Length: 0\r\n\r\n');
+    if (socket.writable && !socket.destroyed)
+      socket.end('HTTP/1.1 400 Bad Request\r\nConnection: close\r\nContent-Length: 0\r\n\r\n');
     else socket.destroy();
   });
   for (let attempt = 0; ; attempt++) {
@@ -215,10 +232,11 @@ export async function startServer({
   return {
     url: `http://${bracketed(host)}:${options.port}/`,
     port: options.port,
-    close: () => new Promise((resolve) => {
-      server.closeAllConnections?.();
-      server.close(() => resolve());
-    }),
+    close: () =>
+      new Promise((resolve) => {
+        server.closeAllConnections?.();
+        server.close(() => resolve());
+      }),
   };
 }
 

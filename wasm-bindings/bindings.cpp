@@ -129,7 +129,9 @@ val simulation_limits() {
 }
 
 // an option's value, or the design's (NaN: not given)
-double given_or(double option, double design_value) { return std::isnan(option) ? design_value : option; }
+double given_or(double option, double design_value) {
+  return std::isnan(option) ? design_value : option;
+}
 
 /// One session: the coefficient model and its lookup table, built once per setAero.
 class Session {
@@ -190,7 +192,8 @@ class Session {
       bamboo::validate(settings);
       bamboo::LaunchSettings launch = design.launch.value_or(bamboo::LaunchSettings{});
       launch.spin_rad_s = given_or(o.omega_rad_s, launch.spin_rad_s);
-      launch.tilt_rad = bamboo::deg_to_rad(given_or(o.tilt_deg, bamboo::rad_to_deg(launch.tilt_rad)));
+      launch.tilt_rad =
+          bamboo::deg_to_rad(given_or(o.tilt_deg, bamboo::rad_to_deg(launch.tilt_rad)));
       launch.height_m = given_or(o.height_m, launch.height_m);
       bamboo::validate(launch, "");  // named like the options: tilt_deg, height_m, spin_rad_s
       const bamboo::FlightModel model = bamboo::make_flight_model(design, o.elements_per_wing);
@@ -199,12 +202,12 @@ class Session {
   }
 
   // the loads on the copter at rest in the design frame, as `bamboo forces` reports them
-  val forces(const std::string& design_text, double vx, double vy, double vz, double wx,
-             double wy, double wz, int elements_per_wing, bool inflow) const {
+  val forces(const std::string& design_text, double vx, double vy, double vz, double wx, double wy,
+             double wz, int elements_per_wing, bool inflow) const {
     return guarded([&] {
-      const bamboo::SteadyLoads r =
-          bamboo::steady_loads(bamboo::read_design_json(design_text), *table_, Eigen::Vector3d(vx, vy, vz),
-                               Eigen::Vector3d(wx, wy, wz), elements_per_wing, inflow);
+      const bamboo::SteadyLoads r = bamboo::steady_loads(
+          bamboo::read_design_json(design_text), *table_, Eigen::Vector3d(vx, vy, vz),
+          Eigen::Vector3d(wx, wy, wz), elements_per_wing, inflow);
       val list = val::array();
       for (std::size_t i = 0; i < r.elements.size(); ++i) {
         const bamboo::ElementState& s = r.states[i];

@@ -14,7 +14,8 @@ namespace bamboo::wasm {
 
 /// A Float64Array holding a copy of `data`.
 inline emscripten::val float64_copy(const std::vector<double>& data) {
-  return emscripten::val(emscripten::typed_memory_view(data.size(), data.data())).call<emscripten::val>("slice");
+  return emscripten::val(emscripten::typed_memory_view(data.size(), data.data()))
+      .call<emscripten::val>("slice");
 }
 
 /// Which per-sample arrays a flight carries: the height curve (t, height_m) that a graph
@@ -26,7 +27,8 @@ enum class FlightArrays { kCurve, kFull };
 /// when not failed), flight_time_s, max_height_m, landed, end_reason, model_valid_until_s,
 /// model_limit, steps, rejected_steps}.
 /// Vectors are flattened per sample (xyz, quaternion wxyz); tilt in degrees.
-inline emscripten::val flight_value(const Flight& flight, FlightArrays arrays = FlightArrays::kFull) {
+inline emscripten::val flight_value(const Flight& flight,
+                                    FlightArrays arrays = FlightArrays::kFull) {
   using emscripten::val;
   const std::size_t n = flight.samples.size();
   std::vector<double> t(n), height(n);

@@ -1,10 +1,11 @@
 // Embind glue for the fabrication exports (core/include/bamboo/fabricate.h). Options cross
 // as JSON text, as on the command line; the results are SVG or JSON text.
+#include "bamboo/fabricate.h"
+
 #include <emscripten/bind.h>
 
 #include <string>
 
-#include "bamboo/fabricate.h"
 #include "bamboo/io.h"
 #include "guarded.h"
 
@@ -22,7 +23,8 @@ val export_wings_svg(const std::string& design_text, const std::string& options_
 // {pages: [SVG text], page_width_mm, page_height_mm, tiles: ["A1", ...]}
 val build_sheet(const std::string& design_text, const std::string& options_json) {
   return guarded([&] {
-    const bamboo::BuildSheet sheet = bamboo::build_sheet(bamboo::read_design_json(design_text), options_json);
+    const bamboo::BuildSheet sheet =
+        bamboo::build_sheet(bamboo::read_design_json(design_text), options_json);
     val pages = val::array();
     for (const std::string& page : sheet.pages_svg) pages.call<void>("push", val(page));
     val tiles = val::array();

@@ -173,8 +173,7 @@ val fit(const bamboo::FlightSet& set, int centers, val on_progress) {
   const bamboo::FitProvenance provenance{"in the browser", data, data, "flights"};
   const bamboo::AeroModel standard = bamboo::default_aero_model();
   FitProgress progress(on_progress);
-  const bamboo::FitReport report =
-      bamboo::fit_report(set, options, standard, provenance, progress);
+  const bamboo::FitReport report = bamboo::fit_report(set, options, standard, provenance, progress);
   const bamboo::FitResult& result = report.result;
   const Models models{bamboo::CoefficientTable(standard), bamboo::CoefficientTable(result.model)};
 
@@ -191,8 +190,8 @@ val fit(const bamboo::FlightSet& set, int centers, val on_progress) {
       flight.set("role", role);
       flight.set("misfit_default", group.before[i].misfit);
       flight.set("misfit_fitted", group.after[i].misfit);
-      flight.set("noise_level",
-                 group.flights[i].uncertainty.given ? val(group.after[i].noise_level) : val::null());
+      flight.set("noise_level", group.flights[i].uncertainty.given ? val(group.after[i].noise_level)
+                                                                   : val::null());
       flights.set(row++, flight);
     }
   }

@@ -6,6 +6,8 @@
 // and returns false to cancel (any other value continues). The callback must return, never
 // throw: a JS exception would unwind through C++ frames without running their destructors
 // (docs/toolchain.md), so the worker wraps it. Refusals come back as {__bamboo_error: message}.
+#include "bamboo/optimize.h"
+
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -14,16 +16,15 @@
 
 #include "bamboo/error.h"
 #include "bamboo/io.h"
-#include "bamboo/optimize.h"
 #include "convert.h"
 #include "guarded.h"
 #include "js_progress.h"
 
 namespace {
 
-using bamboo::wasm::float64_copy;
-using bamboo::wasm::FlightArrays;
 using bamboo::wasm::flight_value;
+using bamboo::wasm::FlightArrays;
+using bamboo::wasm::float64_copy;
 using bamboo::wasm::guarded;
 using emscripten::val;
 
@@ -75,7 +76,8 @@ bamboo::OptimizeSettings settings_of(const val& options) {
   }
   const val inflow = options["inflow"];
   if (!inflow.isUndefined()) {
-    if (!inflow.isTrue() && !inflow.isFalse()) throw bamboo::InputError("inflow: must be true or false");
+    if (!inflow.isTrue() && !inflow.isFalse())
+      throw bamboo::InputError("inflow: must be true or false");
     // the paper's still air for every flight, the final check too
     settings.flight_goal.inflow = settings.check_flight.inflow = inflow.isTrue();
   }
@@ -89,7 +91,8 @@ val optimize_design(const std::string& design_text, const std::string& aero_text
     const bamboo::CoefficientTable table(aero_text.empty() ? bamboo::default_aero_model()
                                                            : bamboo::read_aero_json(aero_text));
     OptimizeProgress progress(on_progress);
-    const bamboo::OptimizeResult r = bamboo::optimize_design(design, table, settings_of(options), &progress);
+    const bamboo::OptimizeResult r =
+        bamboo::optimize_design(design, table, settings_of(options), &progress);
     val stages = val::array();
     for (std::size_t i = 0; i < r.stages.size(); ++i) {
       const bamboo::StageRecord& s = r.stages[i];
@@ -117,6 +120,4 @@ val optimize_design(const std::string& design_text, const std::string& aero_text
 
 }  // namespace
 
-EMSCRIPTEN_BINDINGS(bamboo_optimize) {
-  emscripten::function("optimizeDesign", &optimize_design);
-}
+EMSCRIPTEN_BINDINGS(bamboo_optimize) { emscripten::function("optimizeDesign", &optimize_design); }

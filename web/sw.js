@@ -7,14 +7,25 @@ const kVersion = new URL(self.location.href).searchParams.get('v') ?? 'dev';
 const kCache = `bamboo-copter-${kVersion}`;
 const kPrefix = 'bamboo-copter-';
 const kExtras = [
-  './', 'index.html', 'manifest.json', 'assets/icon.svg',
-  'worker/optimize-worker.mjs', 'worker/fit-worker.mjs', 'worker/live-worker.mjs', 'worker/check-worker.mjs',
-  'worker/worker-host.mjs', 'worker/worker-bamboo.mjs',
-  'data/designs/index.json', 'data/flights/synthetic.flights.json',
+  './',
+  'index.html',
+  'manifest.json',
+  'assets/icon.svg',
+  'worker/optimize-worker.mjs',
+  'worker/fit-worker.mjs',
+  'worker/live-worker.mjs',
+  'worker/check-worker.mjs',
+  'worker/worker-host.mjs',
+  'worker/worker-bamboo.mjs',
+  'data/designs/index.json',
+  'data/flights/synthetic.flights.json',
   // the joint export, loaded on its first use
-  'lib/joint.mjs', 'vendor/manifold-3d/manifold.js', 'vendor/manifold-3d/manifold.wasm',
+  'lib/joint.mjs',
+  'vendor/manifold-3d/manifold.js',
+  'vendor/manifold-3d/manifold.wasm',
   // share links and their QR code
-  'vendor/fflate/esm/browser.js', 'vendor/qrcode.mjs',
+  'vendor/fflate/esm/browser.js',
+  'vendor/qrcode.mjs',
 ];
 
 // every file the page preloads, links or loads as a script (scripts, styles, the wasm),
@@ -27,35 +38,41 @@ async function shellFiles() {
 }
 
 self.addEventListener('install', (event) => {
-  event.waitUntil((async () => {
-    const cache = await caches.open(kCache);
-    await cache.addAll(await shellFiles());
-    await self.skipWaiting();
-  })());
+  event.waitUntil(
+    (async () => {
+      const cache = await caches.open(kCache);
+      await cache.addAll(await shellFiles());
+      await self.skipWaiting();
+    })(),
+  );
 });
 
 self.addEventListener('activate', (event) => {
-  event.waitUntil((async () => {
-    for (const name of await caches.keys()) {
-      if (name.startsWith(kPrefix) && name !== kCache) await caches.delete(name);
-    }
-    await self.clients.claim();
-  })());
+  event.waitUntil(
+    (async () => {
+      for (const name of await caches.keys()) {
+        if (name.startsWith(kPrefix) && name !== kCache) await caches.delete(name);
+      }
+      await self.clients.claim();
+    })(),
+  );
 });
 
 self.addEventListener('fetch', (event) => {
   const url = new URL(event.request.url);
   if (event.request.method !== 'GET' || url.origin !== self.location.origin) return;
-  event.respondWith((async () => {
-    const cache = await caches.open(kCache);
-    try {
-      const response = await fetch(event.request);
-      if (response.ok) await cache.put(event.request, response.clone());
-      return response;
-    } catch (err) {
-      const kept = await cache.match(event.request, { ignoreSearch: url.pathname.endsWith('/') });
-      if (kept) return kept;
-      throw err;
-    }
-  })());
+  event.respondWith(
+    (async () => {
+      const cache = await caches.open(kCache);
+      try {
+        const response = await fetch(event.request);
+        if (response.ok) await cache.put(event.request, response.clone());
+        return response;
+      } catch (err) {
+        const kept = await cache.match(event.request, { ignoreSearch: url.pathname.endsWith('/') });
+        if (kept) return kept;
+        throw err;
+      }
+    })(),
+  );
 });

@@ -16,7 +16,8 @@ namespace {
 
 // --sheet-width-mm 300 -> {"sheet_width_mm": 300}
 std::string options_json(const Args& args, const std::vector<std::string>& numbers,
-                         const std::vector<std::string>& texts, const std::vector<std::string>& flags) {
+                         const std::vector<std::string>& texts,
+                         const std::vector<std::string>& flags) {
   nlohmann::json options = nlohmann::json::object();
   auto key = [](std::string name) {
     for (char& c : name) c = c == '-' ? '_' : c;
@@ -34,8 +35,8 @@ std::string options_json(const Args& args, const std::vector<std::string>& numbe
   return options.dump();
 }
 
-const std::vector<std::string> kJointNumbers = {"bore-clearance-mm", "slot-clearance-mm", "hub-wall-mm",
-                                                "socket-wall-mm", "slot-depth-mm"};
+const std::vector<std::string> kJointNumbers = {"bore-clearance-mm", "slot-clearance-mm",
+                                                "hub-wall-mm", "socket-wall-mm", "slot-depth-mm"};
 
 std::vector<std::string> plus(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -43,7 +44,8 @@ std::vector<std::string> plus(std::vector<std::string> a, const std::vector<std:
 }
 
 int run_export_svg(const Args& args) {
-  const auto numbers = plus(kJointNumbers, {"sheet-width-mm", "sheet-height-mm", "spacing-mm", "margin-mm"});
+  const auto numbers =
+      plus(kJointNumbers, {"sheet-width-mm", "sheet-height-mm", "spacing-mm", "margin-mm"});
   args.allow_only(plus(numbers, {"material"}));
   const Design design = load_design(args.input("DESIGN"));
   emit(args, export_wings_svg(design, options_json(args, numbers, {"material"}, {})));
@@ -57,13 +59,15 @@ std::string page_path(const std::string& path, std::size_t page, std::size_t pag
   const auto dot = path.find_last_of('.');
   const bool has_suffix = dot != std::string::npos && (slash == std::string::npos || dot > slash);
   const std::string stem = has_suffix ? path.substr(0, dot) : path;
-  return stem + '-' + std::to_string(page) + "-of-" + std::to_string(pages) + (has_suffix ? path.substr(dot) : ".svg");
+  return stem + '-' + std::to_string(page) + "-of-" + std::to_string(pages) +
+         (has_suffix ? path.substr(dot) : ".svg");
 }
 
 int run_export_sheet(const Args& args) {
   args.allow_only({"paper", "language", "material"});
   const Design design = load_design(args.input("DESIGN"));
-  const BuildSheet sheet = build_sheet(design, options_json(args, {}, {"paper", "language", "material"}, {}));
+  const BuildSheet sheet =
+      build_sheet(design, options_json(args, {}, {"paper", "language", "material"}, {}));
   const std::size_t pages = sheet.pages_svg.size();
   const std::string out = output_path(args);
   if (out.empty()) {
@@ -92,24 +96,27 @@ int run_joint_plan(const Args& args) {
   return 0;
 }
 
-const Registration kSvg{{"export-svg",
-                         "export-svg DESIGN [-o wings.svg] [--sheet-width-mm 300] [--sheet-height-mm 200] "
-                         "[--spacing-mm 3] [--margin-mm 5] [--material TEXT] [joint options]",
-                         "Wing patterns for a laser cutter: SVG in mm, red hairline cuts, black engraving.",
-                         {},
-                         run_export_svg}};
-const Registration kSheet{{"export-sheet",
-                           "export-sheet DESIGN [-o sheet.svg] [--paper a4|letter] [--language en|ja] [--material TEXT]",
-                           "A printable build sheet: steps, wings and tilt gauges at 1:1 (one SVG per page).",
-                           {},
-                           run_export_sheet}};
-const Registration kJoint{{"joint-plan",
-                           "joint-plan DESIGN [-o plan.json] [--bore-clearance-mm 0.2] "
-                           "[--slot-clearance-mm 0.2] [--hub-wall-mm 1.2] [--socket-wall-mm 0.8] "
-                           "[--slot-depth-mm 6] [--launch-pad-holes] [--launch-pad-hole-diameter-mm 2]",
-                           "The 3D-printed joint as a CSG plan (JSON); node scripts/export-joint.mjs makes the STL.",
-                           {"launch-pad-holes"},
-                           run_joint_plan}};
+const Registration kSvg{
+    {"export-svg",
+     "export-svg DESIGN [-o wings.svg] [--sheet-width-mm 300] [--sheet-height-mm 200] "
+     "[--spacing-mm 3] [--margin-mm 5] [--material TEXT] [joint options]",
+     "Wing patterns for a laser cutter: SVG in mm, red hairline cuts, black engraving.",
+     {},
+     run_export_svg}};
+const Registration kSheet{
+    {"export-sheet",
+     "export-sheet DESIGN [-o sheet.svg] [--paper a4|letter] [--language en|ja] [--material TEXT]",
+     "A printable build sheet: steps, wings and tilt gauges at 1:1 (one SVG per page).",
+     {},
+     run_export_sheet}};
+const Registration kJoint{
+    {"joint-plan",
+     "joint-plan DESIGN [-o plan.json] [--bore-clearance-mm 0.2] "
+     "[--slot-clearance-mm 0.2] [--hub-wall-mm 1.2] [--socket-wall-mm 0.8] "
+     "[--slot-depth-mm 6] [--launch-pad-holes] [--launch-pad-hole-diameter-mm 2]",
+     "The 3D-printed joint as a CSG plan (JSON); node scripts/export-joint.mjs makes the STL.",
+     {"launch-pad-holes"},
+     run_joint_plan}};
 
 }  // namespace
 }  // namespace bamboo::cli

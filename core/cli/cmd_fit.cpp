@@ -63,7 +63,8 @@ Json misfit_table(const RoleComparison& role) {
 }
 
 int run(const Args& args) {
-  args.allow_only({"centers", "aero", "threads", "prior", "from-zero", "allow-outside-paths", "no-inflow"});
+  args.allow_only(
+      {"centers", "aero", "threads", "prior", "from-zero", "allow-outside-paths", "no-inflow"});
   const std::string path = args.input("FLIGHTS");
   const std::string out_path = output_path(args);
   if (out_path.empty()) throw InputError("-o: missing (the *.aero.json file to write)");
@@ -91,7 +92,8 @@ int run(const Args& args) {
     StderrProgress progress;
     report = fit_report(set, options, before_model, provenance, progress);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::signal(SIGINT, SIG_DFL);
   const FitResult& result = report.result;
   const AeroModel& model = result.model;
@@ -111,7 +113,8 @@ int run(const Args& args) {
     Json row;
     row["centers"] = s.centers;
     row["training_misfit"] = s.training_misfit;
-    row["validation_misfit"] = s.validation_misfit >= 0.0 ? Json(s.validation_misfit) : Json(nullptr);
+    row["validation_misfit"] =
+        s.validation_misfit >= 0.0 ? Json(s.validation_misfit) : Json(nullptr);
     row["evaluations"] = s.evaluations;
     convergence.push_back(row);
   }
@@ -128,18 +131,23 @@ int run(const Args& args) {
   return 0;
 }
 
-const Registration kFit{
-    {"fit",
-     "fit FLIGHTS -o OUT.aero.json [--centers 8] [--aero F] [--prior F | --from-zero] [--threads N] "
-     "[--allow-outside-paths] [--no-inflow]",
-     "Fits the aerodynamic coefficients (paper 5.3: greedy RBF centres, COBYLA) to the training flights "
-     "of a *.flights.json or .csv file, as a correction on a revolving-plate prior (--prior F, default: "
-     "the shipped model) or from zero as the paper does (--from-zero); prints each flight's misfit under "
-     "--aero F (default: the shipped model) and under the fit. Design paths in FLIGHTS are relative to its folder and must stay "
-     "inside it unless --allow-outside-paths. --no-inflow replays in the paper's still air (no wake). "
-     "Ctrl-C writes the best fit so far.",
-     {"from-zero", "allow-outside-paths", "no-inflow"},
-     run}};
+const Registration kFit{{"fit",
+                         "fit FLIGHTS -o OUT.aero.json [--centers 8] [--aero F] [--prior F | "
+                         "--from-zero] [--threads N] "
+                         "[--allow-outside-paths] [--no-inflow]",
+                         "Fits the aerodynamic coefficients (paper 5.3: greedy RBF centres, "
+                         "COBYLA) to the training flights "
+                         "of a *.flights.json or .csv file, as a correction on a revolving-plate "
+                         "prior (--prior F, default: "
+                         "the shipped model) or from zero as the paper does (--from-zero); prints "
+                         "each flight's misfit under "
+                         "--aero F (default: the shipped model) and under the fit. Design paths in "
+                         "FLIGHTS are relative to its folder and must stay "
+                         "inside it unless --allow-outside-paths. --no-inflow replays in the "
+                         "paper's still air (no wake). "
+                         "Ctrl-C writes the best fit so far.",
+                         {"from-zero", "allow-outside-paths", "no-inflow"},
+                         run}};
 
 }  // namespace
 }  // namespace bamboo::cli

@@ -73,18 +73,17 @@ int run(const Args& args) {
                       {"cost_after", s.costs.back()},
                       {"iterations", s.costs.size() - 1}});
   }
-  const nlohmann::json report = {
-      {"design", path},
-      {"output", out},
-      {"goal", goal_name(result.goal)},
-      {"prefer_height", settings.flight_goal.prefer_height},
-      {"inflow", settings.flight_goal.inflow},
-      {"flights_simulated", result.flights_simulated},
-      {"cost_before", terms_json(result.before)},
-      {"cost_after", terms_json(result.after)},
-      {"flight_before", flight_json(result.flight_before)},
-      {"flight_after", flight_json(result.flight_after)},
-      {"stages", stages}};
+  const nlohmann::json report = {{"design", path},
+                                 {"output", out},
+                                 {"goal", goal_name(result.goal)},
+                                 {"prefer_height", settings.flight_goal.prefer_height},
+                                 {"inflow", settings.flight_goal.inflow},
+                                 {"flights_simulated", result.flights_simulated},
+                                 {"cost_before", terms_json(result.before)},
+                                 {"cost_after", terms_json(result.after)},
+                                 {"flight_before", flight_json(result.flight_before)},
+                                 {"flight_after", flight_json(result.flight_after)},
+                                 {"stages", stages}};
   std::cout << report.dump(2) << '\n';
   return 0;
 }

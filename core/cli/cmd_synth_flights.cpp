@@ -33,8 +33,8 @@ int run(const Args& args) {
   for (const RecordedFlight& f : set.flights) {
     std::fprintf(stderr, "%-28s %-10s", f.name.c_str(), role_name(f.role));
     for (const FlightSnapshot& s : f.snapshots) {
-      std::fprintf(stderr, "  t %.3f h %.3f vy %+.2f spin %6.1f", s.t_s, s.height_m, s.velocity_m_s.y(),
-                   s.omega_rad_s.norm());
+      std::fprintf(stderr, "  t %.3f h %.3f vy %+.2f spin %6.1f", s.t_s, s.height_m,
+                   s.velocity_m_s.y(), s.omega_rad_s.norm());
     }
     std::fputc('\n', stderr);
   }
@@ -42,13 +42,14 @@ int run(const Args& args) {
   return 0;
 }
 
-const Registration kSynthFlights{
-    {"synth-flights",
-     "synth-flights PLAN -o OUT.flights.json [--noise-free]",
-     "Generates SYNTHETIC recorded flights: the plan's designs launched and simulated with its reference "
-     "coefficient model, sampled at three snapshots with Gaussian measurement noise (data/flights/README.md).",
-     {"noise-free"},
-     run}};
+const Registration kSynthFlights{{"synth-flights",
+                                  "synth-flights PLAN -o OUT.flights.json [--noise-free]",
+                                  "Generates SYNTHETIC recorded flights: the plan's designs "
+                                  "launched and simulated with its reference "
+                                  "coefficient model, sampled at three snapshots with Gaussian "
+                                  "measurement noise (data/flights/README.md).",
+                                  {"noise-free"},
+                                  run}};
 
 }  // namespace
 }  // namespace bamboo::cli

@@ -38,8 +38,8 @@ void emit(const Args& args, const std::string& text);
 
 struct Command {
   std::string name;
-  std::string usage;    // one line: "massprops DESIGN"
-  std::string summary;  // one sentence for --help
+  std::string usage;               // one line: "massprops DESIGN"
+  std::string summary;             // one sentence for --help
   std::vector<std::string> flags;  // options that take no value, e.g. "no-aero"
   std::function<int(const Args&)> run;
 };

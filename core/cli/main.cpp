@@ -49,7 +49,8 @@ Eigen::Vector3d Args::vector3(const std::string& name, const Eigen::Vector3d& fa
   std::vector<std::string> parts;
   std::stringstream stream(text(name));
   for (std::string part; std::getline(stream, part, ',');) parts.push_back(part);
-  if (parts.size() != 3) throw InputError("--" + name + ": expected x,y,z, got '" + text(name) + "'");
+  if (parts.size() != 3)
+    throw InputError("--" + name + ": expected x,y,z, got '" + text(name) + "'");
   return {parse_number(name, parts[0]), parse_number(name, parts[1]), parse_number(name, parts[2])};
 }
 

@@ -55,7 +55,8 @@ std::string folder_of(const std::string& path) {
 }  // namespace
 
 std::string output_path(const Args& args) {
-  if (args.has("o") && args.has("output")) throw InputError("-o and --output: give the output file once");
+  if (args.has("o") && args.has("output"))
+    throw InputError("-o and --output: give the output file once");
   return args.has("o") ? args.text("o") : args.text("output", "");
 }
 

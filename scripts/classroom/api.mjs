@@ -9,7 +9,7 @@ import crypto from 'node:crypto';
 import { HttpError, readJson, sendJson } from './http-json.mjs';
 import { createRateLimiter } from './rate-limit.mjs';
 
-export const kMaxBodyBytes = 256 * 1024;  // a designed copter is a few kB; the examples under 2 kB
+export const kMaxBodyBytes = 256 * 1024; // a designed copter is a few kB; the examples under 2 kB
 export const kMaxNameChars = 30;
 
 const hashToken = (token) => crypto.createHash('sha256').update(token).digest('hex');
@@ -35,14 +35,15 @@ export function checkName(name) {
 /// Returns routes(req, res, url) -> boolean.
 export function createClassApi({ db, bamboo, classCode, teacherKey, cuttingJob = null }) {
   const limits = {
-    join: createRateLimiter({ burst: 60, perSecond: 1 }),     // per address: a class joins at once
-    write: createRateLimiter({ burst: 10, perSecond: 0.5 }),  // per child
-    read: createRateLimiter({ burst: 60, perSecond: 5 }),     // per address
-    teacher: createRateLimiter({ burst: 30, perSecond: 2 }),  // per address; slows key guessing
+    join: createRateLimiter({ burst: 60, perSecond: 1 }), // per address: a class joins at once
+    write: createRateLimiter({ burst: 10, perSecond: 0.5 }), // per child
+    read: createRateLimiter({ burst: 60, perSecond: 5 }), // per address
+    teacher: createRateLimiter({ burst: 30, perSecond: 2 }), // per address; slows key guessing
   };
 
   function limit(kind, key) {
-    if (!limits[kind].take(key)) throw new HttpError(429, 'too many requests: wait a few seconds and try again');
+    if (!limits[kind].take(key))
+      throw new HttpError(429, 'too many requests: wait a few seconds and try again');
   }
 
   function memberOf(req) {
@@ -54,7 +55,8 @@ export function createClassApi({ db, bamboo, classCode, teacherKey, cuttingJob =
 
   function requireTeacher(req) {
     limit('teacher', req.socket.remoteAddress);
-    if (!sameSecret(req.headers['x-teacher-key'], teacherKey)) throw new HttpError(403, 'this needs the teacher key');
+    if (!sameSecret(req.headers['x-teacher-key'], teacherKey))
+      throw new HttpError(403, 'this needs the teacher key');
   }
 
   // the design checked by the core, and its flight (time aloft, climb above the launch)
@@ -84,105 +86,178 @@ export function createClassApi({ db, bamboo, classCode, teacherKey, cuttingJob =
     if (!Number.isSafeInteger(id) || id <= 0) throw new HttpError(404, 'no such entry');
     return id;
   };
-  const publicEntry = ({ id, name, design, flight_time_s, climb_m, updated_ms }) =>
-    ({ id, name, design, flight_time_s, climb_m, updated_ms });
+  const publicEntry = ({ id, name, design, flight_time_s, climb_m, updated_ms }) => ({
+    id,
+    name,
+    design,
+    flight_time_s,
+    climb_m,
+    updated_ms,
+  });
 
   // [method, pattern, handler(req, match) -> body | { status, body, headers }]
   const table = [
     ['GET', /^\/class\/server\.json$/, () => ({ classroom: true, name_limit: kMaxNameChars })],
-    ['POST', /^\/api\/class\/join$/, async (req) => {
-      limit('join', req.socket.remoteAddress);
-      const body = await readJson(req, 4096);
-      if (!sameSecret(String(body?.code ?? '').trim().toUpperCase(), classCode)) {
-        throw new HttpError(403, 'code: that is not this class\'s code');
-      }
-      const name = checkName(body.name);
-      const token = crypto.randomBytes(24).toString('base64url');
-      db.addMember(name, hashToken(token));
-      return { status: 201, body: { token, name } };
-    }],
-    ['GET', /^\/api\/class\/me$/, (req) => {
-      const member = memberOf(req);
-      limit('read', req.socket.remoteAddress);
-      return { name: member.name, entry_id: db.entryIdOf(member.id) };
-    }],
-    ['GET', /^\/api\/class\/gallery$/, (req) => {
-      memberOf(req);
-      limit('read', req.socket.remoteAddress);
-      return { entries: db.entries().filter((e) => !e.hidden).map(publicEntry) };
-    }],
-    ['POST', /^\/api\/class\/entries$/, async (req) => {
-      const member = memberOf(req);
-      limit('write', member.id);
-      const { design, flight } = checkedDesign(await readJson(req, kMaxBodyBytes));
-      const existing = db.entryIdOf(member.id);
-      if (existing) throw new HttpError(409, `you already have entry ${existing}: update it instead`);
-      return { status: 201, body: { id: db.addEntry(member.id, design, flight), ...flight } };
-    }],
-    ['PUT', /^\/api\/class\/entries\/([^/]+)$/, async (req, [, idText]) => {
-      const member = memberOf(req);
-      limit('write', member.id);
-      const id = entryId(idText);
-      const owner = db.entryOwner(id);
-      if (owner === null) throw new HttpError(404, 'no such entry');
-      if (owner !== member.id) throw new HttpError(403, 'that entry is someone else\'s');
-      const { design, flight } = checkedDesign(await readJson(req, kMaxBodyBytes));
-      db.updateEntry(id, member.id, design, flight);
-      return { id, ...flight };
-    }],
-    ['GET', /^\/api\/teacher\/entries$/, (req) => {
-      requireTeacher(req);
-      return { entries: db.entries() };
-    }],
-    ['POST', /^\/api\/teacher\/entries\/([^/]+)\/hidden$/, async (req, [, idText]) => {
-      requireTeacher(req);
-      const body = await readJson(req, 1024);
-      if (typeof body?.hidden !== 'boolean') throw new HttpError(400, 'hidden: true or false');
-      if (!db.setHidden(entryId(idText), body.hidden)) throw new HttpError(404, 'no such entry');
-      return { ok: true };
-    }],
-    ['DELETE', /^\/api\/teacher\/entries\/([^/]+)$/, (req, [, idText]) => {
-      requireTeacher(req);
-      if (!db.removeEntry(entryId(idText))) throw new HttpError(404, 'no such entry');
-      return { ok: true };
-    }],
+    [
+      'POST',
+      /^\/api\/class\/join$/,
+      async (req) => {
+        limit('join', req.socket.remoteAddress);
+        const body = await readJson(req, 4096);
+        if (
+          !sameSecret(
+            String(body?.code ?? '')
+              .trim()
+              .toUpperCase(),
+            classCode,
+          )
+        ) {
+          throw new HttpError(403, "code: that is not this class's code");
+        }
+        const name = checkName(body.name);
+        const token = crypto.randomBytes(24).toString('base64url');
+        db.addMember(name, hashToken(token));
+        return { status: 201, body: { token, name } };
+      },
+    ],
+    [
+      'GET',
+      /^\/api\/class\/me$/,
+      (req) => {
+        const member = memberOf(req);
+        limit('read', req.socket.remoteAddress);
+        return { name: member.name, entry_id: db.entryIdOf(member.id) };
+      },
+    ],
+    [
+      'GET',
+      /^\/api\/class\/gallery$/,
+      (req) => {
+        memberOf(req);
+        limit('read', req.socket.remoteAddress);
+        return {
+          entries: db
+            .entries()
+            .filter((e) => !e.hidden)
+            .map(publicEntry),
+        };
+      },
+    ],
+    [
+      'POST',
+      /^\/api\/class\/entries$/,
+      async (req) => {
+        const member = memberOf(req);
+        limit('write', member.id);
+        const { design, flight } = checkedDesign(await readJson(req, kMaxBodyBytes));
+        const existing = db.entryIdOf(member.id);
+        if (existing) throw new HttpError(409, `you already have entry ${existing}: update it instead`);
+        return { status: 201, body: { id: db.addEntry(member.id, design, flight), ...flight } };
+      },
+    ],
+    [
+      'PUT',
+      /^\/api\/class\/entries\/([^/]+)$/,
+      async (req, [, idText]) => {
+        const member = memberOf(req);
+        limit('write', member.id);
+        const id = entryId(idText);
+        const owner = db.entryOwner(id);
+        if (owner === null) throw new HttpError(404, 'no such entry');
+        if (owner !== member.id) throw new HttpError(403, "that entry is someone else's");
+        const { design, flight } = checkedDesign(await readJson(req, kMaxBodyBytes));
+        db.updateEntry(id, member.id, design, flight);
+        return { id, ...flight };
+      },
+    ],
+    [
+      'GET',
+      /^\/api\/teacher\/entries$/,
+      (req) => {
+        requireTeacher(req);
+        return { entries: db.entries() };
+      },
+    ],
+    [
+      'POST',
+      /^\/api\/teacher\/entries\/([^/]+)\/hidden$/,
+      async (req, [, idText]) => {
+        requireTeacher(req);
+        const body = await readJson(req, 1024);
+        if (typeof body?.hidden !== 'boolean') throw new HttpError(400, 'hidden: true or false');
+        if (!db.setHidden(entryId(idText), body.hidden)) throw new HttpError(404, 'no such entry');
+        return { ok: true };
+      },
+    ],
+    [
+      'DELETE',
+      /^\/api\/teacher\/entries\/([^/]+)$/,
+      (req, [, idText]) => {
+        requireTeacher(req);
+        if (!db.removeEntry(entryId(idText))) throw new HttpError(404, 'no such entry');
+        return { ok: true };
+      },
+    ],
     // every entry as one file that My designs can import
-    ['GET', /^\/api\/teacher\/export$/, (req) => {
-      requireTeacher(req);
-      const designs = db.entries().map((e) => ({
-        name: `${e.name}: ${e.design.name ?? ''}`.trim(), design: e.design, created_ms: e.created_ms, updated_ms: e.updated_ms,
-      }));
-      return {
-        body: { format: 'bamboo-copter-design-list', version: 1, designs },
-        headers: { 'Content-Disposition': 'attachment; filename="class-designs.json"' },
-      };
-    }],
-    ...(cuttingJob ? [['POST', /^\/api\/teacher\/cutting-job$/, async (req) => {
-      requireTeacher(req);
-      const body = await readJson(req, 16 * 1024);
-      const ids = new Set(Array.isArray(body?.ids) ? body.ids : []);
-      const chosen = db.entries().filter((e) => ids.has(e.id));
-      if (chosen.length === 0) throw new HttpError(400, 'ids: choose at least one entry');
-      return await cuttingJob(chosen, body);
-    }]] : []),
+    [
+      'GET',
+      /^\/api\/teacher\/export$/,
+      (req) => {
+        requireTeacher(req);
+        const designs = db.entries().map((e) => ({
+          name: `${e.name}: ${e.design.name ?? ''}`.trim(),
+          design: e.design,
+          created_ms: e.created_ms,
+          updated_ms: e.updated_ms,
+        }));
+        return {
+          body: { format: 'bamboo-copter-design-list', version: 1, designs },
+          headers: { 'Content-Disposition': 'attachment; filename="class-designs.json"' },
+        };
+      },
+    ],
+    ...(cuttingJob
+      ? [
+          [
+            'POST',
+            /^\/api\/teacher\/cutting-job$/,
+            async (req) => {
+              requireTeacher(req);
+              const body = await readJson(req, 16 * 1024);
+              const ids = new Set(Array.isArray(body?.ids) ? body.ids : []);
+              const chosen = db.entries().filter((e) => ids.has(e.id));
+              if (chosen.length === 0) throw new HttpError(400, 'ids: choose at least one entry');
+              return await cuttingJob(chosen, body);
+            },
+          ],
+        ]
+      : []),
   ];
 
   async function answer(req, res, path) {
     const known = table.filter(([, pattern]) => pattern.test(path));
     const route = known.find(([method]) => method === req.method);
     try {
-      if (!route) throw new HttpError(known.length ? 405 : 404, known.length ? 'method not allowed' : 'no such API');
+      if (!route)
+        throw new HttpError(known.length ? 405 : 404, known.length ? 'method not allowed' : 'no such API');
       const out = await route[2](req, route[1].exec(path));
       const { status = 200, body = out, headers = {} } = out && 'body' in out ? out : {};
       if (Buffer.isBuffer(body)) {
-        res.writeHead(status, { 'Content-Length': body.length, 'X-Content-Type-Options': 'nosniff', ...headers });
+        res.writeHead(status, {
+          'Content-Length': body.length,
+          'X-Content-Type-Options': 'nosniff',
+          ...headers,
+        });
         res.end(body);
       } else {
         sendJson(res, status, body, headers);
       }
     } catch (err) {
       if (!(err instanceof HttpError)) console.error('classroom: unexpected error:', err);
-      if (!res.headersSent) sendJson(res, err.status ?? 500, { error: err instanceof HttpError ? err.message : 'the server had a problem' });
+      if (!res.headersSent)
+        sendJson(res, err.status ?? 500, {
+          error: err instanceof HttpError ? err.message : 'the server had a problem',
+        });
     }
   }
 

@@ -37,7 +37,9 @@ export function openClassDb(file) {
   const version = db.pragma('user_version', { simple: true });
   if (version > kSchemaVersion) {
     db.close();
-    throw new Error(`${file} was written by a newer version of the class server (schema ${version}, this one knows ${kSchemaVersion})`);
+    throw new Error(
+      `${file} was written by a newer version of the class server (schema ${version}, this one knows ${kSchemaVersion})`,
+    );
   }
   for (let v = version; v < kSchemaVersion; v++) {
     db.transaction(() => {
@@ -48,23 +50,33 @@ export function openClassDb(file) {
 
   const q = {
     setting: db.prepare('SELECT value FROM settings WHERE key = ?'),
-    setSetting: db.prepare('INSERT INTO settings (key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value'),
+    setSetting: db.prepare(
+      'INSERT INTO settings (key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value',
+    ),
     addMember: db.prepare('INSERT INTO members (name, token_hash, joined_ms) VALUES (?, ?, ?)'),
     member: db.prepare('SELECT id, name FROM members WHERE token_hash = ?'),
     entryOf: db.prepare('SELECT id FROM entries WHERE member_id = ?'),
-    addEntry: db.prepare(`INSERT INTO entries (member_id, design_json, flight_time_s, climb_m, created_ms, updated_ms)
+    addEntry:
+      db.prepare(`INSERT INTO entries (member_id, design_json, flight_time_s, climb_m, created_ms, updated_ms)
                           VALUES (@member_id, @design_json, @flight_time_s, @climb_m, @now, @now)`),
     updateEntry: db.prepare(`UPDATE entries SET design_json = @design_json, flight_time_s = @flight_time_s,
                              climb_m = @climb_m, updated_ms = @now WHERE id = @id AND member_id = @member_id`),
     entryOwner: db.prepare('SELECT member_id FROM entries WHERE id = ?'),
-    entries: db.prepare(`SELECT e.id, m.name, e.design_json, e.flight_time_s, e.climb_m, e.hidden, e.created_ms, e.updated_ms
+    entries:
+      db.prepare(`SELECT e.id, m.name, e.design_json, e.flight_time_s, e.climb_m, e.hidden, e.created_ms, e.updated_ms
                          FROM entries e JOIN members m ON m.id = e.member_id ORDER BY e.id`),
     hide: db.prepare('UPDATE entries SET hidden = ? WHERE id = ?'),
     remove: db.prepare('DELETE FROM entries WHERE id = ?'),
   };
   const row = (r) => ({
-    id: r.id, name: r.name, design: JSON.parse(r.design_json), flight_time_s: r.flight_time_s,
-    climb_m: r.climb_m, hidden: r.hidden === 1, created_ms: r.created_ms, updated_ms: r.updated_ms,
+    id: r.id,
+    name: r.name,
+    design: JSON.parse(r.design_json),
+    flight_time_s: r.flight_time_s,
+    climb_m: r.climb_m,
+    hidden: r.hidden === 1,
+    created_ms: r.created_ms,
+    updated_ms: r.updated_ms,
   });
 
   return {
@@ -75,18 +87,31 @@ export function openClassDb(file) {
       user_version: db.pragma('user_version', { simple: true }),
     }),
     setting: (key) => q.setting.get(key)?.value,
-    setSetting: (key, value) => { q.setSetting.run(key, String(value)); },
+    setSetting: (key, value) => {
+      q.setSetting.run(key, String(value));
+    },
     addMember: (name, tokenHash) => Number(q.addMember.run(name, tokenHash, Date.now()).lastInsertRowid),
     member: (tokenHash) => q.member.get(tokenHash) ?? null,
     entryIdOf: (memberId) => q.entryOf.get(memberId)?.id ?? null,
     /// A member's first entry; returns its id.
-    addEntry: (memberId, design, flight) => Number(q.addEntry.run({
-      member_id: memberId, design_json: JSON.stringify(design), ...flight, now: Date.now(),
-    }).lastInsertRowid),
+    addEntry: (memberId, design, flight) =>
+      Number(
+        q.addEntry.run({
+          member_id: memberId,
+          design_json: JSON.stringify(design),
+          ...flight,
+          now: Date.now(),
+        }).lastInsertRowid,
+      ),
     /// Updates entry `id` if `memberId` owns it; false otherwise.
-    updateEntry: (id, memberId, design, flight) => q.updateEntry.run({
-      id, member_id: memberId, design_json: JSON.stringify(design), ...flight, now: Date.now(),
-    }).changes === 1,
+    updateEntry: (id, memberId, design, flight) =>
+      q.updateEntry.run({
+        id,
+        member_id: memberId,
+        design_json: JSON.stringify(design),
+        ...flight,
+        now: Date.now(),
+      }).changes === 1,
     entryOwner: (id) => q.entryOwner.get(id)?.member_id ?? null,
     entries: () => q.entries.all().map(row),
     setHidden: (id, hidden) => q.hide.run(hidden ? 1 : 0, id).changes === 1,

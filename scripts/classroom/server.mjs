@@ -20,13 +20,21 @@ function classCode() {
 
 /// This machine's IPv4 addresses on the local network.
 export function lanAddresses() {
-  return Object.values(os.networkInterfaces()).flat()
-    .filter((a) => a && a.family === 'IPv4' && !a.internal).map((a) => a.address);
+  return Object.values(os.networkInterfaces())
+    .flat()
+    .filter((a) => a && a.family === 'IPv4' && !a.internal)
+    .map((a) => a.address);
 }
 
 /// options: { dbFile, port, host ('0.0.0.0' = every network), strictPort, cuttingJob }.
 /// Resolves with { url, port, classCode, teacherKey, addresses, db, close() }.
-export async function startClassServer({ dbFile, port = 8080, host = '0.0.0.0', strictPort = false, cuttingJob = null }) {
+export async function startClassServer({
+  dbFile,
+  port = 8080,
+  host = '0.0.0.0',
+  strictPort = false,
+  cuttingJob = null,
+}) {
   fs.mkdirSync(path.dirname(path.resolve(dbFile)), { recursive: true });
   const db = openClassDb(dbFile);
   if (!db.setting('class_code')) db.setSetting('class_code', classCode());
@@ -35,9 +43,17 @@ export async function startClassServer({ dbFile, port = 8080, host = '0.0.0.0', 
   const teacherKey = db.setting('teacher_key');
 
   const bamboo = await loadBamboo();
-  const routes = createClassApi({ db, bamboo, classCode: code, teacherKey, cuttingJob: cuttingJob?.(bamboo) });
+  const routes = createClassApi({
+    db,
+    bamboo,
+    classCode: code,
+    teacherKey,
+    cuttingJob: cuttingJob?.(bamboo),
+  });
   const addresses = host === '0.0.0.0' ? lanAddresses() : [host];
-  const allowedHosts = [...new Set(['localhost', '127.0.0.1', '::1', ...addresses, os.hostname(), `${os.hostname()}.local`])];
+  const allowedHosts = [
+    ...new Set(['localhost', '127.0.0.1', '::1', ...addresses, os.hostname(), `${os.hostname()}.local`]),
+  ];
   const server = await startServer({ port, host, strictPort, routes, allowedHosts });
   return {
     url: `http://${addresses[0] ?? '127.0.0.1'}:${server.port}/`,

@@ -42,7 +42,8 @@ std::vector<Input> flight_like_inputs() {
   unsigned state = 777u;
   for (Input& b : base) b = {0.6 * uniform(state), 2.0e3 + 2.5e4 * uniform(state)};
   for (int step = 0; in.size() < std::size_t(kInputs); ++step) {
-    for (const Input& b : base) in.push_back({b.alpha_rad + 1e-3 * step, b.reynolds * (1.0 - 1e-3 * step)});
+    for (const Input& b : base)
+      in.push_back({b.alpha_rad + 1e-3 * step, b.reynolds * (1.0 - 1e-3 * step)});
   }
   in.resize(kInputs);
   return in;
@@ -61,7 +62,8 @@ double median_ns(const std::vector<Input>& in, F&& f) {
     }
     const auto stop = std::chrono::steady_clock::now();
     sink = sink + sum;
-    if (k >= kWarmup) ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / in.size());
+    if (k >= kWarmup)
+      ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / in.size());
   }
   std::nth_element(ns.begin(), ns.begin() + ns.size() / 2, ns.end());
   return ns[ns.size() / 2];
@@ -85,7 +87,8 @@ AeroModel eight_center_rbf() {
   m.kind = AeroModel::Kind::Rbf;
   m.name = "rbf, 8 centres";
   for (int k = 0; k < 8; ++k) {
-    m.rbf.centers.push_back({deg_to_rad(5.0 + 10.0 * k), 3.0e3 + 3.5e3 * k, 0.3 * k, 1.2 - 0.1 * k});
+    m.rbf.centers.push_back(
+        {deg_to_rad(5.0 + 10.0 * k), 3.0e3 + 3.5e3 * k, 0.3 * k, 1.2 - 0.1 * k});
   }
   return m;
 }
@@ -95,9 +98,11 @@ AeroModel eight_center_rbf() {
 int main() {
   const std::vector<Input> flight = flight_like_inputs();
   const std::vector<Input> scattered = scattered_inputs();
-  std::printf("## Coefficient lookup, native (median of %d passes over %d inputs)\n\n", kRepeats, kInputs);
-  std::printf("| model | table nodes | build ms | max error | ns per lookup (flight-like) | "
-              "ns per lookup (scattered) | ns per evaluate |\n");
+  std::printf("## Coefficient lookup, native (median of %d passes over %d inputs)\n\n", kRepeats,
+              kInputs);
+  std::printf(
+      "| model | table nodes | build ms | max error | ns per lookup (flight-like) | "
+      "ns per lookup (scattered) | ns per evaluate |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const AeroModel& model : {default_aero_model(), eight_center_rbf()}) {
     const auto start = std::chrono::steady_clock::now();
@@ -106,11 +111,12 @@ int main() {
     const auto lookup = [&](double a, double re) { return table(a, re); };
     const double local = median_ns(flight, lookup);
     const double spread = median_ns(scattered, lookup);
-    const double direct = median_ns(flight, [&](double a, double re) { return evaluate(model, a, re); });
+    const double direct =
+        median_ns(flight, [&](double a, double re) { return evaluate(model, a, re); });
     std::printf("| %s | %d x %d | %.2f | %.2e | %.2f | %.2f | %.2f |\n", model.name.c_str(),
                 table.alpha_count(), table.reynolds_count(),
-                std::chrono::duration<double, std::milli>(stop - start).count(), max_error(model, table),
-                local, spread, direct);
+                std::chrono::duration<double, std::milli>(stop - start).count(),
+                max_error(model, table), local, spread, direct);
   }
   return 0;
 }

@@ -27,13 +27,13 @@ import { DESIGN, FLIGHT, median, runNativeRound } from './wasm_vs_native.mjs';
 
 const kLoads = 5;
 const kMoves = 100;
-const kBigMoves = 30;   // each move of the big design redraws 16 000 outline points
+const kBigMoves = 30; // each move of the big design redraws 16 000 outline points
 const kWarmupMoves = 10;
 const kSimRounds = 5;
-const kSimWarmup = 30;   // Liftoff first; V8 tiers hot functions up to TurboFan meanwhile
+const kSimWarmup = 30; // Liftoff first; V8 tiers hot functions up to TurboFan meanwhile
 const kSimRepeats = 31;
 const kThrottleRates = [1, 4];
-const kBigTimeout_ms = 180000;  // the big design's full flight takes seconds, more at 4x
+const kBigTimeout_ms = 180000; // the big design's full flight takes seconds, more at 4x
 
 // pins every process below this one (Chromium's and its threads) to `cpus`: core 0 as the
 // native bench is, or back to all cores; new renderers appear per page, so it is called
@@ -46,7 +46,9 @@ function pinChildren(cpus) {
       const ppid = Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]);
       if (!children.has(ppid)) children.set(ppid, []);
       children.get(ppid).push(Number(pid));
-    } catch { /* gone */ }
+    } catch {
+      /* gone */
+    }
   }
   const todo = [process.pid];
   let pinned = 0;
@@ -61,19 +63,22 @@ function pinChildren(cpus) {
 
 // one page round: warm up, then the median ms per call of the app's simulate
 async function pageSimulateRound(page, flight) {
-  return await page.evaluate(async ({ flight, warmup, repeats }) => {
-    const { bamboo, design } = window.__bambooApp;
-    const ms = [];
-    let result;
-    for (let k = 0; k < warmup + repeats; k++) {
-      const t0 = performance.now();
-      result = bamboo.simulate(design, flight);
-      const t1 = performance.now();
-      if (k >= warmup) ms.push(t1 - t0);
-    }
-    ms.sort((a, b) => a - b);
-    return { ms: ms[Math.floor(ms.length / 2)], steps: `${result.steps} (${result.rejected_steps})` };
-  }, { flight, warmup: kSimWarmup, repeats: kSimRepeats });
+  return await page.evaluate(
+    async ({ flight, warmup, repeats }) => {
+      const { bamboo, design } = window.__bambooApp;
+      const ms = [];
+      let result;
+      for (let k = 0; k < warmup + repeats; k++) {
+        const t0 = performance.now();
+        result = bamboo.simulate(design, flight);
+        const t1 = performance.now();
+        if (k >= warmup) ms.push(t1 - t0);
+      }
+      ms.sort((a, b) => a - b);
+      return { ms: ms[Math.floor(ms.length / 2)], steps: `${result.steps} (${result.rejected_steps})` };
+    },
+    { flight, warmup: kSimWarmup, repeats: kSimRepeats },
+  );
 }
 // swings wing 0 about the stick, each pointermove waiting for the frame it triggers; then per
 // move the main thread's ms and the coarse flight's latency
@@ -96,8 +101,15 @@ async function dragRun(page, moves) {
     }
   }
   const full = timings.find((x) => x.seq === lastSeq && x.kind === 'answer' && x.quality === 'full');
-  return { moves, main_ms, coarse_ms, coarseSim_ms, coarseShown: coarse_ms.length,
-    full_ms: full?.latency_ms ?? NaN, fullSim_ms: full?.simulate_ms ?? NaN };
+  return {
+    moves,
+    main_ms,
+    coarse_ms,
+    coarseSim_ms,
+    coarseShown: coarse_ms.length,
+    full_ms: full?.latency_ms ?? NaN,
+    fullSim_ms: full?.simulate_ms ?? NaN,
+  };
 }
 
 const fmt = (x, digits = 2) => (Number.isFinite(x) ? x.toFixed(digits) : 'n/a');
@@ -111,8 +123,10 @@ async function newContext(harness) {
   if (wasmAt > 0) {
     await context.route(/\/wasm\/bamboo_wasm\.(mjs|wasm)$/, (route) => {
       const file = route.request().url().endsWith('.wasm') ? 'bamboo_wasm.wasm' : 'bamboo_wasm.mjs';
-      route.fulfill({ path: path.join(wasmDir, file),
-        contentType: file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript' });
+      route.fulfill({
+        path: path.join(wasmDir, file),
+        contentType: file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript',
+      });
     });
   }
   return context;
@@ -130,8 +144,11 @@ try {
 
   const page = await openApp(harness, { context: await newContext(harness) });
   await page.selectOption('#examples', 'four-blade.bamboo.json');
-  await page.waitForFunction(() => window.__bambooApp.design.wings.length === 4 &&
-    window.__bambooApp.live.last?.design === window.__bambooApp.design);
+  await page.waitForFunction(
+    () =>
+      window.__bambooApp.design.wings.length === 4 &&
+      window.__bambooApp.live.last?.design === window.__bambooApp.design,
+  );
 
   // wasm simulate in the page against native, same design file and flight, alternating
   const pinnedCount = pinChildren('0');
@@ -150,12 +167,12 @@ try {
   const simNative = median(nativeSim.map((x) => x.ms));
   const simPage = median(pageSim.map((x) => x.ms));
 
-  pinChildren(`0-${os.availableParallelism() - 1}`);  // the drag below runs as the app would
+  pinChildren(`0-${os.availableParallelism() - 1}`); // the drag below runs as the app would
   const cdp = await page.context().newCDPSession(page);
   const drags = [];
   for (const rate of kThrottleRates) {
     await cdp.send('Emulation.setCPUThrottlingRate', { rate });
-    drags.push({ rate, design: 'four-blade', ...await dragRun(page, kMoves) });
+    drags.push({ rate, design: 'four-blade', ...(await dragRun(page, kMoves)) });
     console.error(`four-blade at ${rate}x done`);
   }
   // the large design: put in place as an edit (opening it would add the core's validation
@@ -164,7 +181,7 @@ try {
   await page.waitForFunction(() => window.__bambooApp.live.settled(), null, { timeout: kBigTimeout_ms });
   for (const rate of kThrottleRates) {
     await cdp.send('Emulation.setCPUThrottlingRate', { rate });
-    drags.push({ rate, design: '16 x 1000', ...await dragRun(page, kBigMoves) });
+    drags.push({ rate, design: '16 x 1000', ...(await dragRun(page, kBigMoves)) });
     console.error(`16 x 1000 at ${rate}x done`);
   }
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
@@ -178,7 +195,8 @@ try {
     input.dispatchEvent(new Event('change'));
     // the file is read, checked by the core and shown; the flight follows in the workers
     await new Promise((resolve) => {
-      const poll = () => (window.__bambooApp.messages.text.startsWith('Opened') ? resolve() : setTimeout(poll, 5));
+      const poll = () =>
+        window.__bambooApp.messages.text.startsWith('Opened') ? resolve() : setTimeout(poll, 5);
       poll();
     });
     return performance.now() - t0;
@@ -197,37 +215,88 @@ try {
   await page.context().close();
 
   const rows = [
-    ['first load to interactive', `${fmt(median(loads), 0)} ms`, `median of ${kLoads} cold loads`, '< 2000 ms'],
+    [
+      'first load to interactive',
+      `${fmt(median(loads), 0)} ms`,
+      `median of ${kLoads} cold loads`,
+      '< 2000 ms',
+    ],
   ];
   for (const d of drags) {
     const at = `${d.design}, ${d.rate}x CPU`;
     const big = d.design !== 'four-blade';
     rows.push(
-      [`drag update, ${at}: median`, `${fmt(median(d.main_ms))} ms`,
+      [
+        `drag update, ${at}: median`,
+        `${fmt(median(d.main_ms))} ms`,
         `main thread per move (top view, 3D, panel, graph), ${d.moves} moves`,
-        big ? '< 50 ms' : d.rate === 1 ? '< 6 ms' : '< 16 ms'],
-      [`drag update, ${at}: worst`, `${fmt(Math.max(...d.main_ms))} ms`, '', big ? '' : d.rate === 1 ? '' : '< 33 ms'],
-      [`  coarse flight on graph, ${at}`, `${fmt(median(d.coarse_ms))} ms`,
+        big ? '< 50 ms' : d.rate === 1 ? '< 6 ms' : '< 16 ms',
+      ],
+      [
+        `drag update, ${at}: worst`,
+        `${fmt(Math.max(...d.main_ms))} ms`,
+        '',
+        big ? '' : d.rate === 1 ? '' : '< 33 ms',
+      ],
+      [
+        `  coarse flight on graph, ${at}`,
+        `${fmt(median(d.coarse_ms))} ms`,
         `edit to graph, median (worst ${fmt(Math.max(...d.coarse_ms))}); ${d.coarseShown} of ${d.moves} moves shown, ` +
-        `worker ${fmt(median(d.coarseSim_ms))} ms`, ''],
-      [`  full flight after the drag, ${at}`, `${fmt(d.full_ms)} ms`,
-        `last move to full flight on graph (with the rest it waits for), worker ${fmt(d.fullSim_ms)} ms`, ''],
+          `worker ${fmt(median(d.coarseSim_ms))} ms`,
+        '',
+      ],
+      [
+        `  full flight after the drag, ${at}`,
+        `${fmt(d.full_ms)} ms`,
+        `last move to full flight on graph (with the rest it waits for), worker ${fmt(d.fullSim_ms)} ms`,
+        '',
+      ],
     );
   }
-  rows.push(['open the 16 x 1000 design, 1x CPU', `${fmt(bigOpen_ms, 0)} ms`,
-    'file chosen to design shown: the core checks the large file in a worker (web/worker/check-worker.mjs)', '']);
+  rows.push([
+    'open the 16 x 1000 design, 1x CPU',
+    `${fmt(bigOpen_ms, 0)} ms`,
+    'file chosen to design shown: the core checks the large file in a worker (web/worker/check-worker.mjs)',
+    '',
+  ]);
   rows.push(
-    [`simulate ${DESIGN} 4 s, wasm in page`, `${fmt(simPage)} ms`,
-      `median of ${kSimRounds} rounds (each median of ${kSimRepeats} after ${kSimWarmup}), ${pageSim[0].steps} steps`, ''],
-    [`simulate ${DESIGN} 4 s, native`, `${fmt(simNative)} ms`,
-      withNative ? `median of ${kSimRounds} flight_bench rounds, same run, ${nativeSim[0].steps} steps` : 'left out (--no-native)', ''],
-    ['  wasm / native', sameFlight ? `${fmt(simPage / simNative)}x` : 'n/a',
-      !withNative ? '' : !sameFlight ? 'not the same flight: the native build is of other sources'
-        : pinnedCount ? 'both pinned to core 0' : 'not pinned (no taskset)', '< 1.5x'],
-    ['wasm file', `${fmt(wasmBytes / 1024, 0)} KB`, `${path.relative(root, wasmDir)}/bamboo_wasm.wasm, ${wasmBytes} bytes`, '< 1 MB'],
+    [
+      `simulate ${DESIGN} 4 s, wasm in page`,
+      `${fmt(simPage)} ms`,
+      `median of ${kSimRounds} rounds (each median of ${kSimRepeats} after ${kSimWarmup}), ${pageSim[0].steps} steps`,
+      '',
+    ],
+    [
+      `simulate ${DESIGN} 4 s, native`,
+      `${fmt(simNative)} ms`,
+      withNative
+        ? `median of ${kSimRounds} flight_bench rounds, same run, ${nativeSim[0].steps} steps`
+        : 'left out (--no-native)',
+      '',
+    ],
+    [
+      '  wasm / native',
+      sameFlight ? `${fmt(simPage / simNative)}x` : 'n/a',
+      !withNative
+        ? ''
+        : !sameFlight
+          ? 'not the same flight: the native build is of other sources'
+          : pinnedCount
+            ? 'both pinned to core 0'
+            : 'not pinned (no taskset)',
+      '< 1.5x',
+    ],
+    [
+      'wasm file',
+      `${fmt(wasmBytes / 1024, 0)} KB`,
+      `${path.relative(root, wasmDir)}/bamboo_wasm.wasm, ${wasmBytes} bytes`,
+      '< 1 MB',
+    ],
     ['wasm heap after all examples', `${fmt(heapBytes / 2 ** 20, 1)} MB`, 'bamboo.memoryBytes()', '< 32 MB'],
   );
-  const widths = [0, 1, 2, 3].map((c) => Math.max(...rows.map((r) => r[c].length), ['what', 'value', 'how', 'target'][c].length));
+  const widths = [0, 1, 2, 3].map((c) =>
+    Math.max(...rows.map((r) => r[c].length), ['what', 'value', 'how', 'target'][c].length),
+  );
   const line = (r) => `| ${r.map((cell, c) => cell.padEnd(widths[c])).join(' | ')} |`;
   console.log(`browser benchmark (Chromium ${harness.browser.version()})`);
   console.log(line(['what', 'value', 'how', 'target']));

@@ -11,9 +11,13 @@ const kRuns = 3;
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 const bamboo = await loadBamboo();
-const entries = Array.from({ length: 25 }, (_, i) => ({ id: i + 1, name: `Child ${i + 1}`, design: childDesign(i) }));
+const entries = Array.from({ length: 25 }, (_, i) => ({
+  id: i + 1,
+  name: `Child ${i + 1}`,
+  design: childDesign(i),
+}));
 const job = createCuttingJob(bamboo);
-await job(entries, { sheet: 'a4' });  // warm-up (loads manifold-3d)
+await job(entries, { sheet: 'a4' }); // warm-up (loads manifold-3d)
 
 console.log('| sheet | wings | sheets | material use | nesting ms (median) | whole zip ms (median) |');
 console.log('| --- | --- | --- | --- | --- | --- |');
@@ -29,6 +33,8 @@ for (const sheet of ['a4', 'a3', 'letter']) {
     await job(entries, { sheet });
     zip.push(performance.now() - t);
   }
-  console.log(`| ${sheet} | ${report.pieces} | ${report.sheet_count} | ${(100 * report.material_use).toFixed(1)} % | ` +
-    `${median(nest).toFixed(0)} | ${median(zip).toFixed(0)} |`);
+  console.log(
+    `| ${sheet} | ${report.pieces} | ${report.sheet_count} | ${(100 * report.material_use).toFixed(1)} % | ` +
+      `${median(nest).toFixed(0)} | ${median(zip).toFixed(0)} |`,
+  );
 }

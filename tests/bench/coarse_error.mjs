@@ -35,15 +35,18 @@ function timed(fn) {
 
 const bamboo = await loadBamboo();
 const list = JSON.parse(fs.readFileSync(path.join(root, 'data/designs/index.json'), 'utf8')).designs;
-const designs = list.map(({ file }) => JSON.parse(fs.readFileSync(path.join(root, 'data/designs', file), 'utf8')));
+const designs = list.map(({ file }) =>
+  JSON.parse(fs.readFileSync(path.join(root, 'data/designs', file), 'utf8')),
+);
 designs.push(bigDesign());
 
 const rows = [];
 for (const design of designs) {
   const text = JSON.stringify(design);
   const coarseText = JSON.stringify(coarseDesign(design));
-  const repeats = design.wings.length > 8 ? 1 : kRepeats;  // the big design takes seconds
-  const full = repeats === 1 ? { result: bamboo.simulate(text), ms: NaN } : timed(() => bamboo.simulate(text));
+  const repeats = design.wings.length > 8 ? 1 : kRepeats; // the big design takes seconds
+  const full =
+    repeats === 1 ? { result: bamboo.simulate(text), ms: NaN } : timed(() => bamboo.simulate(text));
   if (repeats === 1) {
     const t0 = performance.now();
     bamboo.simulate(text);
@@ -53,15 +56,29 @@ for (const design of designs) {
   const f = full.result;
   const c = coarse.result;
   let worst_m = 0;
-  for (let i = 0; i < f.t.length; i++) worst_m = Math.max(worst_m, Math.abs(heightAt(c, f.t[i]) - f.height_m[i]));
-  rows.push([design.name, `${design.wings.length}`,
+  for (let i = 0; i < f.t.length; i++)
+    worst_m = Math.max(worst_m, Math.abs(heightAt(c, f.t[i]) - f.height_m[i]));
+  rows.push([
+    design.name,
+    `${design.wings.length}`,
     `${(1000 * Math.abs(c.max_height_m - f.max_height_m)).toFixed(1)}`,
     `${(1000 * Math.abs(c.flight_time_s - f.flight_time_s)).toFixed(0)}`,
     `${(1000 * worst_m).toFixed(1)}`,
     c.end_reason === f.end_reason && c.failed === f.failed ? 'same' : `${c.end_reason} vs ${f.end_reason}`,
-    full.ms.toFixed(2), coarse.ms.toFixed(2)]);
+    full.ms.toFixed(2),
+    coarse.ms.toFixed(2),
+  ]);
 }
-const head = ['design', 'wings', 'peak err (mm)', 'time err (ms)', 'worst height err (mm)', 'ending', 'full ms', 'coarse ms'];
+const head = [
+  'design',
+  'wings',
+  'peak err (mm)',
+  'time err (ms)',
+  'worst height err (mm)',
+  'ending',
+  'full ms',
+  'coarse ms',
+];
 const widths = head.map((h, c) => Math.max(h.length, ...rows.map((r) => r[c].length)));
 const line = (r) => `| ${r.map((cell, c) => cell.padEnd(widths[c])).join(' | ')} |`;
 console.log(`coarse flight: ${JSON.stringify(kCoarseOptions)}, outlines over 48 points simplified`);

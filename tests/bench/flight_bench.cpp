@@ -2,8 +2,8 @@
 // step counts, how the cost grows with the element count, and the time-step convergence of
 // the peak height. Prints tables; never fails on a timing. Run pinned: taskset -c 0.
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <string>
@@ -30,7 +30,8 @@ struct Timing {
   Flight flight;
 };
 
-Timing time_flights(const FlightModel& model, const CoefficientTable& table, const SimulationSettings& s) {
+Timing time_flights(const FlightModel& model, const CoefficientTable& table,
+                    const SimulationSettings& s) {
   std::vector<double> wall, cpu;
   Timing t;
   for (int k = 0; k < kWarmup + kRepeats; ++k) {
@@ -56,7 +57,8 @@ double element_evaluations_per_us(const FlightModel& model, const Timing& t) {
 }
 
 Design load(const std::string& name) {
-  return read_design_json(read_text_file(std::string(BAMBOO_DATA_DIR) + "/designs/" + name + ".bamboo.json"));
+  return read_design_json(
+      read_text_file(std::string(BAMBOO_DATA_DIR) + "/designs/" + name + ".bamboo.json"));
 }
 
 // 4 s of simulated time whatever happens: the cost of a flight that stays aloft 4 s
@@ -76,23 +78,29 @@ int main() {
   SimulationSettings still_air;
   still_air.inflow = false;
   std::printf("## Default flight (to the ground), native, median of %d\n\n", kRepeats);
-  std::printf("| design | wake | elements | simulated s | model valid s | steps (rejected) | wall ms | cpu ms | cpu ms per 4 s at this rate | M element evaluations per cpu s |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| design | wake | elements | simulated s | model valid s | steps (rejected) | wall ms | cpu "
+      "ms | cpu ms per 4 s at this rate | M element evaluations per cpu s "
+      "|\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"classic-two-blade", "three-blade", "four-blade", "freeform-asymmetric",
                            "intermediate-axis"}) {
     const FlightModel model = make_flight_model(load(name));
     for (const SimulationSettings& s : {SimulationSettings{}, still_air}) {
       const Timing t = time_flights(model, table, s);
-      std::printf("| %s | %s | %zu | %.2f | %.2f | %d (%d) | %.3f | %.3f | %.2f | %.1f |\n", name, s.inflow ? "on" : "off",
-                  model.elements.area_m2.size(), t.flight.flight_time_s, t.flight.model_valid_until_s,
-                  t.flight.steps, t.flight.rejected_steps, t.wall_ms, t.cpu_ms,
-                  4.0 * t.cpu_ms / t.flight.flight_time_s, element_evaluations_per_us(model, t));
+      std::printf("| %s | %s | %zu | %.2f | %.2f | %d (%d) | %.3f | %.3f | %.2f | %.1f |\n", name,
+                  s.inflow ? "on" : "off", model.elements.area_m2.size(), t.flight.flight_time_s,
+                  t.flight.model_valid_until_s, t.flight.steps, t.flight.rejected_steps, t.wall_ms,
+                  t.cpu_ms, 4.0 * t.cpu_ms / t.flight.flight_time_s,
+                  element_evaluations_per_us(model, t));
     }
   }
 
   // past the spin decay the copter tumbles and falls through the ground: the hardest stretch
   // for the step control, and outside the model (paper 8), so an upper bound on the cost
   std::printf("\n## 4 seconds of simulated flight (no ground stop), native\n\n");
-  std::printf("| design | wake | elements | steps (rejected) | wall ms | cpu ms |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| design | wake | elements | steps (rejected) | wall ms | cpu ms "
+      "|\n|---|---|---|---|---|---|\n");
   for (const char* name : {"classic-two-blade", "three-blade", "four-blade"}) {
     const FlightModel model = make_flight_model(load(name));
     for (const bool inflow : {true, false}) {
@@ -100,16 +108,20 @@ int main() {
       s.inflow = inflow;
       const Timing t = time_flights(model, table, s);
       std::printf("| %s | %s | %zu | %d (%d) | %.3f | %.3f |\n", name, inflow ? "on" : "off",
-                  model.elements.area_m2.size(), t.flight.steps, t.flight.rejected_steps, t.wall_ms, t.cpu_ms);
+                  model.elements.area_m2.size(), t.flight.steps, t.flight.rejected_steps, t.wall_ms,
+                  t.cpu_ms);
     }
   }
 
-  std::printf("\n## Element count, four-blade, default flight\n\n| per wing | elements | wall ms | cpu ms |\n|---|---|---|---|\n");
+  std::printf(
+      "\n## Element count, four-blade, default flight\n\n| per wing | elements | wall ms | cpu ms "
+      "|\n|---|---|---|---|\n");
   const Design four = load("four-blade");
   for (int n : {5, 10, 20, 40}) {
     const FlightModel model = make_flight_model(four, n);
     const Timing t = time_flights(model, table, SimulationSettings{});
-    std::printf("| %d | %zu | %.3f | %.3f |\n", n, model.elements.area_m2.size(), t.wall_ms, t.cpu_ms);
+    std::printf("| %d | %zu | %.3f | %.3f |\n", n, model.elements.area_m2.size(), t.wall_ms,
+                t.cpu_ms);
   }
 
   std::printf("\n## Step convergence of the peak height (max step / 2^k, tolerance / 16^k)\n\n");

@@ -74,7 +74,12 @@ export function runNativeRound() {
       // | design | wake | elements | steps (rejected) | wall ms | cpu ms |, after the 4-second
       // heading: the row with the wake on, as the wasm side flies it
       const table = text.split('## 4 seconds')[1] ?? '';
-      const m = table.match(new RegExp(`^\\| ${DESIGN} \\| on \\| (\\d+) \\| (\\d+ \\(\\d+\\)) \\| ([\\d.]+) \\| [\\d.]+ \\|$`, 'm'));
+      const m = table.match(
+        new RegExp(
+          `^\\| ${DESIGN} \\| on \\| (\\d+) \\| (\\d+ \\(\\d+\\)) \\| ([\\d.]+) \\| [\\d.]+ \\|$`,
+          'm',
+        ),
+      );
       if (m && !row) {
         row = { elements: Number(m[1]), steps: m[2], ms: Number(m[3]) };
         child.kill();
@@ -92,34 +97,50 @@ async function main() {
   if (!dirs.length) dirs.push(WASM_DIR);
   if (!existsSync(NATIVE_BENCH)) throw new Error(`${NATIVE_BENCH} is missing: run scripts/build-native.sh`);
   for (const dir of dirs) {
-    if (!existsSync(`${dir}/bamboo_wasm.wasm`)) throw new Error(`${dir}/bamboo_wasm.wasm is missing: run scripts/build-wasm.sh`);
+    if (!existsSync(`${dir}/bamboo_wasm.wasm`))
+      throw new Error(`${dir}/bamboo_wasm.wasm is missing: run scripts/build-wasm.sh`);
   }
   const native = [];
   const wasm = dirs.map(() => []);
   for (let r = 0; r < rounds; ++r) {
     // alternate which side goes first, so drift in the core's speed hits all alike
-    const sides = [async () => native.push(await runNativeRound()),
-      ...dirs.map((dir, k) => async () => wasm[k].push(runWasmRound(dir)))];
+    const sides = [
+      async () => native.push(await runNativeRound()),
+      ...dirs.map((dir, k) => async () => wasm[k].push(runWasmRound(dir))),
+    ];
     if (r % 2) sides.reverse();
     for (const side of sides) await side();
-    process.stderr.write(`round ${r + 1}/${rounds}: native ${native.at(-1).ms.toFixed(2)} ms, wasm ${
-      wasm.map((w) => w.at(-1).ms.toFixed(2)).join(' / ')} ms\n`);
+    process.stderr.write(
+      `round ${r + 1}/${rounds}: native ${native.at(-1).ms.toFixed(2)} ms, wasm ${wasm
+        .map((w) => w.at(-1).ms.toFixed(2))
+        .join(' / ')} ms\n`,
+    );
   }
   const nativeMs = median(native.map((x) => x.ms));
   const { elements, steps } = native[0];
 
   console.log(`## wasm (Node ${process.versions.node}) vs native, ${DESIGN}, 4 seconds of simulated flight`);
-  console.log(`median of ${rounds} alternating rounds, wasm rounds each the median of ${REPEATS} flights after ${WARMUP} warm-ups (native: flight_bench's own); ${
-    spawnSync('taskset', ['-c', '0', 'true']).status === 0 ? 'pinned to core 0' : 'not pinned (no taskset)'}\n`);
-  console.log('| side | design | elements | steps (rejected) | ms per flight | / native | wasm KiB (gzipped) |');
+  console.log(
+    `median of ${rounds} alternating rounds, wasm rounds each the median of ${REPEATS} flights after ${WARMUP} warm-ups (native: flight_bench's own); ${
+      spawnSync('taskset', ['-c', '0', 'true']).status === 0 ? 'pinned to core 0' : 'not pinned (no taskset)'
+    }\n`,
+  );
+  console.log(
+    '| side | design | elements | steps (rejected) | ms per flight | / native | wasm KiB (gzipped) |',
+  );
   console.log('|---|---|---|---|---|---|---|');
   console.log(`| native | ${DESIGN} | ${elements} | ${steps} | ${nativeMs.toFixed(3)} | 1.00x | |`);
   dirs.forEach((dir, k) => {
     const ms = median(wasm[k].map((x) => x.ms));
     const bytes = readFileSync(`${dir}/bamboo_wasm.wasm`);
     const name = dirs.length > 1 ? `wasm ${path.relative(ROOT, dir) || dir}` : 'wasm';
-    console.log(`| ${name} | ${DESIGN} | ${wasm[k][0].elements} | ${wasm[k][0].steps} | ${ms.toFixed(3)} | ${
-      (ms / nativeMs).toFixed(2)}x | ${(bytes.length / 1024).toFixed(0)} (${(gzipSync(bytes, { level: 9 }).length / 1024).toFixed(0)}) |`);
+    console.log(
+      `| ${name} | ${DESIGN} | ${wasm[k][0].elements} | ${wasm[k][0].steps} | ${ms.toFixed(3)} | ${(
+        ms / nativeMs
+      ).toFixed(
+        2,
+      )}x | ${(bytes.length / 1024).toFixed(0)} (${(gzipSync(bytes, { level: 9 }).length / 1024).toFixed(0)}) |`,
+    );
   });
 }
 

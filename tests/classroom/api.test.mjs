@@ -12,14 +12,18 @@ before(async () => {
   server = await startClassServer({ dbFile: tempDbFile(), port: 0, host: '127.0.0.1' });
   base = `http://127.0.0.1:${server.port}/`;
 });
-after(async () => { await server?.close(); });
+after(async () => {
+  await server?.close();
+});
 
 describe('joining', () => {
   test('a wrong class code is refused, the right one gives a token', async () => {
     const wrong = await call(base, 'POST', '/api/class/join', { body: { code: 'NOPE1', name: 'Aiko' } });
     assert.equal(wrong.status, 403);
     assert.match(wrong.body.error, /^code:/);
-    const ok = await call(base, 'POST', '/api/class/join', { body: { code: server.classCode.toLowerCase(), name: '  Aiko  ' } });
+    const ok = await call(base, 'POST', '/api/class/join', {
+      body: { code: server.classCode.toLowerCase(), name: '  Aiko  ' },
+    });
     assert.equal(ok.status, 201);
     assert.equal(ok.body.name, 'Aiko');
     assert.match(ok.body.token, /^[A-Za-z0-9_-]{32}$/);
@@ -35,23 +39,40 @@ describe('joining', () => {
 });
 
 describe('entries', () => {
-  test('submit, update own, and never another child\'s', async () => {
+  test("submit, update own, and never another child's", async () => {
     const aiko = await join(base, 'Aiko', server.classCode);
     const ben = await join(base, 'Ben', server.classCode);
-    const first = await call(base, 'POST', '/api/class/entries', { token: aiko, body: { design: exampleDesign() } });
+    const first = await call(base, 'POST', '/api/class/entries', {
+      token: aiko,
+      body: { design: exampleDesign() },
+    });
     assert.equal(first.status, 201);
     assert.ok(first.body.flight_time_s > 0, 'the server computes the flight');
-    const again = await call(base, 'POST', '/api/class/entries', { token: aiko, body: { design: exampleDesign() } });
+    const again = await call(base, 'POST', '/api/class/entries', {
+      token: aiko,
+      body: { design: exampleDesign() },
+    });
     assert.equal(again.status, 409);
 
     const updated = childDesign(3);
-    const own = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, { token: aiko, body: { design: updated } });
+    const own = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, {
+      token: aiko,
+      body: { design: updated },
+    });
     assert.equal(own.status, 200);
-    const others = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, { token: ben, body: { design: exampleDesign('three-blade.bamboo.json') } });
+    const others = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, {
+      token: ben,
+      body: { design: exampleDesign('three-blade.bamboo.json') },
+    });
     assert.equal(others.status, 403);
-    const anonymous = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, { body: { design: exampleDesign() } });
+    const anonymous = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, {
+      body: { design: exampleDesign() },
+    });
     assert.equal(anonymous.status, 401);
-    const forged = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, { token: 'A'.repeat(32), body: { design: exampleDesign() } });
+    const forged = await call(base, 'PUT', `/api/class/entries/${first.body.id}`, {
+      token: 'A'.repeat(32),
+      body: { design: exampleDesign() },
+    });
     assert.equal(forged.status, 401);
 
     const gallery = await call(base, 'GET', '/api/class/gallery', { token: ben });
@@ -86,10 +107,15 @@ describe('entries', () => {
 
   test('a child sending too fast is slowed down', async () => {
     const token = await join(base, 'Daichi', server.classCode);
-    const { body: { id } } = await call(base, 'POST', '/api/class/entries', { token, body: { design: exampleDesign() } });
+    const {
+      body: { id },
+    } = await call(base, 'POST', '/api/class/entries', { token, body: { design: exampleDesign() } });
     const statuses = [];
     for (let i = 0; i < 14; i++) {
-      statuses.push((await call(base, 'PUT', `/api/class/entries/${id}`, { token, body: { design: childDesign(i) } })).status);
+      statuses.push(
+        (await call(base, 'PUT', `/api/class/entries/${id}`, { token, body: { design: childDesign(i) } }))
+          .status,
+      );
     }
     assert.ok(statuses.includes(429), `statuses ${statuses}`);
     assert.equal(statuses[0], 200);
@@ -98,9 +124,15 @@ describe('entries', () => {
 
 describe('the teacher', () => {
   test('teacher actions are refused without the key', async () => {
-    for (const [method, urlPath] of [['GET', '/api/teacher/entries'], ['GET', '/api/teacher/export'],
-      ['DELETE', '/api/teacher/entries/1'], ['POST', '/api/teacher/entries/1/hidden']]) {
-      const none = await call(base, method, urlPath, { body: method === 'POST' ? { hidden: true } : undefined });
+    for (const [method, urlPath] of [
+      ['GET', '/api/teacher/entries'],
+      ['GET', '/api/teacher/export'],
+      ['DELETE', '/api/teacher/entries/1'],
+      ['POST', '/api/teacher/entries/1/hidden'],
+    ]) {
+      const none = await call(base, method, urlPath, {
+        body: method === 'POST' ? { hidden: true } : undefined,
+      });
       assert.equal(none.status, 403, `${method} ${urlPath}`);
       const wrong = await call(base, method, urlPath, { teacher: 'x'.repeat(24) });
       assert.equal(wrong.status, 403, `${method} ${urlPath} with a wrong key`);
@@ -109,17 +141,35 @@ describe('the teacher', () => {
 
   test('lists, hides, removes and exports entries', async () => {
     const token = await join(base, '<img src=x onerror=alert(1)>', server.classCode);
-    const { body: { id } } = await call(base, 'POST', '/api/class/entries', { token, body: { design: childDesign(5) } });
+    const {
+      body: { id },
+    } = await call(base, 'POST', '/api/class/entries', { token, body: { design: childDesign(5) } });
     const key = server.teacherKey;
     const listed = await call(base, 'GET', '/api/teacher/entries', { teacher: key });
     const mine = listed.body.entries.find((e) => e.id === id);
     assert.equal(mine.name, '<img src=x onerror=alert(1)>', 'names are kept as text');
     assert.equal(mine.hidden, false);
 
-    assert.equal((await call(base, 'POST', `/api/teacher/entries/${id}/hidden`, { teacher: key, body: { hidden: true } })).status, 200);
+    assert.equal(
+      (
+        await call(base, 'POST', `/api/teacher/entries/${id}/hidden`, {
+          teacher: key,
+          body: { hidden: true },
+        })
+      ).status,
+      200,
+    );
     const gallery = await call(base, 'GET', '/api/class/gallery', { token });
     assert.ok(!gallery.body.entries.some((e) => e.id === id), 'a hidden entry leaves the gallery');
-    assert.equal((await call(base, 'POST', `/api/teacher/entries/${id}/hidden`, { teacher: key, body: { hidden: 'yes' } })).status, 400);
+    assert.equal(
+      (
+        await call(base, 'POST', `/api/teacher/entries/${id}/hidden`, {
+          teacher: key,
+          body: { hidden: 'yes' },
+        })
+      ).status,
+      400,
+    );
 
     const exported = await call(base, 'GET', '/api/teacher/export', { teacher: key });
     assert.equal(exported.body.format, 'bamboo-copter-design-list');
@@ -128,7 +178,10 @@ describe('the teacher', () => {
 
     assert.equal((await call(base, 'DELETE', `/api/teacher/entries/${id}`, { teacher: key })).status, 200);
     assert.equal((await call(base, 'DELETE', `/api/teacher/entries/${id}`, { teacher: key })).status, 404);
-    assert.equal((await call(base, 'DELETE', '/api/teacher/entries/..%2f..%2fetc', { teacher: key })).status, 404);
+    assert.equal(
+      (await call(base, 'DELETE', '/api/teacher/entries/..%2f..%2fetc', { teacher: key })).status,
+      404,
+    );
   });
 });
 
@@ -136,9 +189,15 @@ describe('the server itself', () => {
   test('30 clients submitting at once: nothing lost, every entry readable', async () => {
     const names = Array.from({ length: 30 }, (_, i) => `Pupil ${i + 1}`);
     const tokens = await Promise.all(names.map((n) => join(base, n, server.classCode)));
-    const results = await Promise.all(tokens.map((token, i) =>
-      call(base, 'POST', '/api/class/entries', { token, body: { design: childDesign(i) } })));
-    assert.deepEqual(results.map((r) => r.status), Array(30).fill(201));
+    const results = await Promise.all(
+      tokens.map((token, i) =>
+        call(base, 'POST', '/api/class/entries', { token, body: { design: childDesign(i) } }),
+      ),
+    );
+    assert.deepEqual(
+      results.map((r) => r.status),
+      Array(30).fill(201),
+    );
     const { body } = await call(base, 'GET', '/api/teacher/entries', { teacher: server.teacherKey });
     for (const [i, r] of results.entries()) {
       const entry = body.entries.find((e) => e.id === r.body.id);
@@ -150,8 +209,20 @@ describe('the server itself', () => {
 
   test('another Host, unknown APIs and paths out of the app are refused', async () => {
     const rebinding = await new Promise((resolve, reject) => {
-      http.get({ host: '127.0.0.1', port: server.port, path: '/class/server.json', headers: { host: 'attacker.example' } },
-        (res) => { res.resume(); resolve(res.statusCode); }).on('error', reject);
+      http
+        .get(
+          {
+            host: '127.0.0.1',
+            port: server.port,
+            path: '/class/server.json',
+            headers: { host: 'attacker.example' },
+          },
+          (res) => {
+            res.resume();
+            resolve(res.statusCode);
+          },
+        )
+        .on('error', reject);
     });
     assert.equal(rebinding, 421);
     assert.equal((await call(base, 'GET', '/api/class/nothing')).status, 404);

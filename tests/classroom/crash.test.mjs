@@ -12,12 +12,30 @@ const kStartTimeout_ms = 60000;
 
 // starts scripts/classroom.mjs on 127.0.0.1; resolves with { child, base, classCode, teacherKey }
 function startClassroom(dbFile) {
-  const child = spawn(process.execPath, [path.join(root, 'scripts/classroom.mjs'),
-    '--db', dbFile, '--port', '0', '--host', '127.0.0.1', '--no-prepare'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  const child = spawn(
+    process.execPath,
+    [
+      path.join(root, 'scripts/classroom.mjs'),
+      '--db',
+      dbFile,
+      '--port',
+      '0',
+      '--host',
+      '127.0.0.1',
+      '--no-prepare',
+    ],
+    { stdio: ['ignore', 'pipe', 'inherit'] },
+  );
   return new Promise((resolve, reject) => {
     let out = '';
-    const timer = setTimeout(() => { child.kill('SIGKILL'); reject(new Error(`no start-up in time:\n${out}`)); }, kStartTimeout_ms);
-    child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`the server exited (${code}):\n${out}`)); });
+    const timer = setTimeout(() => {
+      child.kill('SIGKILL');
+      reject(new Error(`no start-up in time:\n${out}`));
+    }, kStartTimeout_ms);
+    child.on('exit', (code) => {
+      clearTimeout(timer);
+      reject(new Error(`the server exited (${code}):\n${out}`));
+    });
     child.stdout.on('data', (chunk) => {
       out += chunk;
       const base = /Children open:\s+(http:\/\/127\.0\.0\.1:\d+\/)/.exec(out)?.[1];
@@ -35,27 +53,36 @@ function startClassroom(dbFile) {
 test('every acknowledged entry survives a SIGKILL mid-write', async () => {
   const dbFile = tempDbFile();
   const first = await startClassroom(dbFile);
-  const tokens = await Promise.all(Array.from({ length: kClients }, (_, i) => join(first.base, `Kid ${i}`, first.classCode)));
+  const tokens = await Promise.all(
+    Array.from({ length: kClients }, (_, i) => join(first.base, `Kid ${i}`, first.classCode)),
+  );
 
   // every client submits at once; the server is killed as soon as a third are acknowledged
   const acknowledged = [];
   let killed = false;
   const exited = new Promise((resolve) => first.child.on('exit', resolve));
-  await Promise.allSettled(tokens.map(async (token, i) => {
-    const r = await call(first.base, 'POST', '/api/class/entries', { token, body: { design: childDesign(i) } });
-    if (r.status === 201) acknowledged.push({ id: r.body.id, name: `Kid ${i}`, design: childDesign(i) });
-    if (!killed && acknowledged.length >= kClients / 3) {
-      killed = true;
-      first.child.kill('SIGKILL');
-    }
-  }));
+  await Promise.allSettled(
+    tokens.map(async (token, i) => {
+      const r = await call(first.base, 'POST', '/api/class/entries', {
+        token,
+        body: { design: childDesign(i) },
+      });
+      if (r.status === 201) acknowledged.push({ id: r.body.id, name: `Kid ${i}`, design: childDesign(i) });
+      if (!killed && acknowledged.length >= kClients / 3) {
+        killed = true;
+        first.child.kill('SIGKILL');
+      }
+    }),
+  );
   await exited;
   assert.ok(acknowledged.length >= kClients / 3, `${acknowledged.length} acknowledged before the kill`);
 
   const second = await startClassroom(dbFile);
   try {
     assert.equal(second.teacherKey, first.teacherKey, 'the class keeps its key across a restart');
-    const { status, body } = await call(second.base, 'GET', '/api/teacher/entries', { teacher: second.teacherKey });
+    const { status, body } = await call(second.base, 'GET', '/api/teacher/entries', {
+      teacher: second.teacherKey,
+    });
     assert.equal(status, 200);
     for (const a of acknowledged) {
       const entry = body.entries.find((e) => e.id === a.id);
@@ -63,7 +90,9 @@ test('every acknowledged entry survives a SIGKILL mid-write', async () => {
       assert.equal(entry.name, a.name);
       assert.deepEqual(entry.design, a.design);
     }
-    console.log(`# ${acknowledged.length} of ${kClients} acknowledged before SIGKILL, ${body.entries.length} on disk after the restart`);
+    console.log(
+      `# ${acknowledged.length} of ${kClients} acknowledged before SIGKILL, ${body.entries.length} on disk after the restart`,
+    );
   } finally {
     second.child.kill('SIGTERM');
   }

@@ -36,11 +36,17 @@ export async function call(base, method, urlPath, { token, teacher, body, rawBod
   if (teacher) h['x-teacher-key'] = teacher;
   if (body !== undefined || rawBody !== undefined) h['content-type'] = 'application/json';
   const response = await fetch(new URL(urlPath, base), {
-    method, headers: h, body: rawBody ?? (body === undefined ? undefined : JSON.stringify(body)),
+    method,
+    headers: h,
+    body: rawBody ?? (body === undefined ? undefined : JSON.stringify(body)),
   });
   const text = await response.text();
   let parsed = text;
-  try { parsed = JSON.parse(text); } catch { /* not JSON */ }
+  try {
+    parsed = JSON.parse(text);
+  } catch {
+    /* not JSON */
+  }
   return { status: response.status, body: parsed, headers: response.headers };
 }
 

@@ -1,6 +1,8 @@
 // Aerodynamic coefficients (paper 4.1, 5.1): the revolving-plate default against its sources,
 // the RBF model against hand-computed values, symmetry, the lookup table's error bound and
 // the *.aero.json reader's rejections.
+#include "bamboo/aero.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bamboo/aero.h"
 #include "bamboo/error.h"
 #include "bamboo/io.h"
 
@@ -17,10 +18,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr double kExactTol = 1e-12;        // absolute, identities of the formulas
+constexpr double kExactTol = 1e-12;         // absolute, identities of the formulas
 constexpr double kPeakAngleTol_deg = 0.05;  // of the scan step below
-constexpr double kDickinsonTol = 0.15;     // absolute, against the published fit's curves
-constexpr double kHandTol = 1e-12;         // absolute, RBF against the values computed by hand
+constexpr double kDickinsonTol = 0.15;      // absolute, against the published fit's curves
+constexpr double kHandTol = 1e-12;          // absolute, RBF against the values computed by hand
 
 const double kReynoldsSamples[] = {1.0e3, 2.5e3, 7.0e3, 1.0e4, 2.2e4, 3.0e4};
 
@@ -38,10 +39,10 @@ AeroModel two_center_rbf() {
 // an RBF shaped like a fitted one: eight centres over the range, mixed weights
 AeroModel eight_center_rbf() {
   AeroModel m = two_center_rbf();
-  m.rbf.centers = {{deg_to_rad(5.0), 3.0e3, 0.05, 0.6},   {deg_to_rad(15.0), 8.0e3, 0.2, 1.1},
-                   {deg_to_rad(25.0), 1.5e4, 0.4, 0.9},   {deg_to_rad(40.0), 2.0e4, 0.9, 1.4},
-                   {deg_to_rad(55.0), 1.2e4, 1.3, 0.8},   {deg_to_rad(70.0), 2.8e4, 1.8, 0.5},
-                   {deg_to_rad(85.0), 6.0e3, 2.2, 0.1},   {deg_to_rad(-35.0), 1.8e4, -0.3, -0.7}};
+  m.rbf.centers = {{deg_to_rad(5.0), 3.0e3, 0.05, 0.6}, {deg_to_rad(15.0), 8.0e3, 0.2, 1.1},
+                   {deg_to_rad(25.0), 1.5e4, 0.4, 0.9}, {deg_to_rad(40.0), 2.0e4, 0.9, 1.4},
+                   {deg_to_rad(55.0), 1.2e4, 1.3, 0.8}, {deg_to_rad(70.0), 2.8e4, 1.8, 0.5},
+                   {deg_to_rad(85.0), 6.0e3, 2.2, 0.1}, {deg_to_rad(-35.0), 1.8e4, -0.3, -0.7}};
   return m;
 }
 
@@ -263,7 +264,8 @@ TEST(Aero, TableIsFiniteForAnyInput) {
     }
   }
   // Re -> 0 at the hub and at rest reads the clamped end of the range
-  EXPECT_NEAR(table(0.0, 0.0).cd, evaluate(model, 0.0, model.reynolds_min).cd, kCoefficientTableTol);
+  EXPECT_NEAR(table(0.0, 0.0).cd, evaluate(model, 0.0, model.reynolds_min).cd,
+              kCoefficientTableTol);
   EXPECT_NEAR(table(0.3 + 2.0 * kPi, 1.0e4).cl, table(0.3, 1.0e4).cl, kCoefficientTableTol);
 }
 
@@ -318,7 +320,8 @@ TEST(Aero, EachRejectionNamesItsField) {
     edit(j);
     cases.push_back({j, message});
   };
-  plate([](Json& j) { j["format"] = "bamboo-copter-design"; }, "format: expected \"bamboo-copter-aero\"");
+  plate([](Json& j) { j["format"] = "bamboo-copter-design"; },
+        "format: expected \"bamboo-copter-aero\"");
   plate([](Json& j) { j["version"] = 2; }, "version: unsupported 2");
   plate([](Json& j) { j.erase("name"); }, "name: missing");
   plate([](Json& j) { j["name"] = 5; }, "name: expected a string");
@@ -329,22 +332,27 @@ TEST(Aero, EachRejectionNamesItsField) {
   plate([](Json& j) { j["reynolds_range"][0] = 0; }, "reynolds_range[0]: must be positive");
   plate([](Json& j) { j.erase("parameters"); }, "parameters: missing");
   plate([](Json& j) { j["parameters"]["cl_max"] = "big"; }, "parameters.cl_max: not a number");
-  plate([](Json& j) { j["parameters"]["friction"] = -1; }, "parameters.friction: must be within 0..100");
+  plate([](Json& j) { j["parameters"]["friction"] = -1; },
+        "parameters.friction: must be within 0..100");
   plate([](Json& j) { j["parameters"].erase("cd_normal"); }, "parameters.cd_normal: missing");
   rbf([](Json& j) { j.erase("distance_weights"); }, "distance_weights: missing");
-  rbf([](Json& j) { j["distance_weights"]["reynolds"] = 0; }, "distance_weights.reynolds: must be positive");
+  rbf([](Json& j) { j["distance_weights"]["reynolds"] = 0; },
+      "distance_weights.reynolds: must be positive");
   rbf([](Json& j) { j["distance_weights"]["alpha_per_rad"] = -2; },
       "distance_weights.alpha_per_rad: must be positive");
   rbf([](Json& j) { j["centers"] = Json::array(); }, "centers: at least one centre");
   rbf([](Json& j) { j["centers"] = Json::object(); }, "centers: expected an array");
   rbf([](Json& j) { j["centers"][2]["reynolds"] = -5; }, "centers[2].reynolds: must be positive");
-  rbf([](Json& j) { j["centers"][1]["alpha_deg"] = 120; }, "centers[1].alpha_deg: must be within -90..90");
+  rbf([](Json& j) { j["centers"][1]["alpha_deg"] = 120; },
+      "centers[1].alpha_deg: must be within -90..90");
   rbf([](Json& j) { j["centers"][0].erase("cd_weight"); }, "centers[0].cd_weight: missing");
-  rbf([](Json& j) { j["centers"][3]["cl_weight"] = nullptr; }, "centers[3].cl_weight: not a number, got null");
+  rbf([](Json& j) { j["centers"][3]["cl_weight"] = nullptr; },
+      "centers[3].cl_weight: not a number, got null");
   rbf([](Json& j) { j["centers"][4] = 7; }, "centers[4]: expected an object");
   rbf(
       [](Json& j) {
-        while (j["centers"].size() <= std::size_t(kMaxRbfCenters)) j["centers"].push_back(j["centers"][0]);
+        while (j["centers"].size() <= std::size_t(kMaxRbfCenters))
+          j["centers"].push_back(j["centers"][0]);
       },
       "centers: 257 centres, at most 256");
   for (const Case& c : cases) {
@@ -368,7 +376,8 @@ TEST(Aero, WriterRefusesNonFiniteNumbers) {
     write_aero_json(model);
     ADD_FAILURE() << "wrote a NaN";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("plate.cl_max: not a finite number"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plate.cl_max: not a finite number"), std::string::npos)
+        << e.what();
   }
 }
 

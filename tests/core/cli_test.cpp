@@ -248,7 +248,8 @@ class CliOutputTest : public ::testing::Test {
   // every file in the folder: a failed write must leave no temporary file behind
   std::vector<std::string> listing() const {
     std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
+    for (const auto& entry : fs::directory_iterator(dir_))
+      names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
   }
@@ -310,10 +311,13 @@ TEST_F(CliOutputTest, AnOverwrittenFileKeepsItsMode) {
 }
 
 TEST_F(CliOutputTest, TwoOutputFilesAreRefused) {
-  expect_bad_input(bamboo_cli({"massprops", kClassic, "-o", file("a.json"), "--output", file("b.json")}),
-                   "-o and --output");
-  expect_bad_input(bamboo_cli({"massprops", kClassic, "-o", file("a.json"), "-o", file("b.json")}), "-o: given twice");
-  expect_bad_input(bamboo_cli({"simulate", kClassic, "--dt", "0.001", "--dt=0.002"}), "--dt: given twice");
+  expect_bad_input(
+      bamboo_cli({"massprops", kClassic, "-o", file("a.json"), "--output", file("b.json")}),
+      "-o and --output");
+  expect_bad_input(bamboo_cli({"massprops", kClassic, "-o", file("a.json"), "-o", file("b.json")}),
+                   "-o: given twice");
+  expect_bad_input(bamboo_cli({"simulate", kClassic, "--dt", "0.001", "--dt=0.002"}),
+                   "--dt: given twice");
   EXPECT_TRUE(listing().empty());
 }
 

@@ -1,10 +1,11 @@
 // Annular wing elements: exact polygon-disk clipping and element bookkeeping (paper 4.3).
+#include "bamboo/elements.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "bamboo/elements.h"
 #include "test_designs.h"
 
 namespace bamboo {
@@ -93,7 +94,7 @@ TEST(ElementsTest, RectangularBladeElementsHaveItsChord) {
   Design d = test::rotor(1, 0.10, chord, 0.0);
   const std::vector<WingElement> elements = wing_elements(d, 10);
   ASSERT_EQ(elements.size(), 10u);
-  const WingElement& e = elements[5];  // about 50-60 mm out
+  const WingElement& e = elements[5];                       // about 50-60 mm out
   const double tip_corner_m = std::hypot(0.10, chord / 2);  // the farthest vertex
   EXPECT_NEAR(e.chord_m, chord, 0.01 * chord);
   EXPECT_NEAR(e.r_outer_m - e.r_inner_m, tip_corner_m / 10, 1e-12);

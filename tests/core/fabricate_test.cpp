@@ -3,6 +3,8 @@
 // at the joint's slot floor, pieces do not overlap and fit the sheet; the joint plan exists
 // for every example and refuses wings whose slots would intersect. The mesh itself is
 // checked in tests/wasm/joint.test.mjs.
+#include "bamboo/fabricate.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +15,6 @@
 #include <sstream>
 
 #include "bamboo/error.h"
-#include "bamboo/fabricate.h"
 #include "bamboo/io.h"
 #include "xml_reader.h"
 
@@ -21,7 +22,7 @@ namespace bamboo {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kOutlineTol_mm = 0.01;   // area (mm2) and extent (mm) of a cut piece
+constexpr double kOutlineTol_mm = 0.01;  // area (mm2) and extent (mm) of a cut piece
 constexpr double kSheetTol_mm = 1e-6;
 const std::string kData = BAMBOO_DATA_DIR;
 
@@ -34,7 +35,8 @@ double clipped_area_mm2(const Wing& wing, double cut) {
     // clamp the segment's part left of the cut onto the cut line: Green's theorem on the clip
     auto clamp = [&](Eigen::Vector2d p, Eigen::Vector2d q, double u) { return p + u * (q - p); };
     std::vector<Eigen::Vector2d> seg = {a};
-    if ((a.x() - cut) * (b.x() - cut) < 0) seg.push_back(clamp(a, b, (cut - a.x()) / (b.x() - a.x())));
+    if ((a.x() - cut) * (b.x() - cut) < 0)
+      seg.push_back(clamp(a, b, (cut - a.x()) / (b.x() - a.x())));
     seg.push_back(b);
     for (std::size_t k = 0; k + 1 < seg.size(); ++k) {
       Eigen::Vector2d p = seg[k], q = seg[k + 1];
@@ -64,7 +66,8 @@ TEST(Fabricate, WingsSvgIsTrueSizeAndEachCutIsTheWingBeyondItsRootCut) {
   for (const std::string& file : example_designs()) {
     SCOPED_TRACE(file);
     const Design design = load(file);
-    const std::string svg = export_wings_svg(design, "{\"sheet_width_mm\": 320, \"sheet_height_mm\": 210}");
+    const std::string svg =
+        export_wings_svg(design, "{\"sheet_width_mm\": 320, \"sheet_height_mm\": 210}");
     Element root;
     ASSERT_NO_THROW(root = Xml(svg).document());
     EXPECT_EQ(root.name, "svg");
@@ -82,7 +85,9 @@ TEST(Fabricate, WingsSvgIsTrueSizeAndEachCutIsTheWingBeyondItsRootCut) {
       const auto pts = path_points(p->attributes.at("d"), closed);
       EXPECT_TRUE(closed);
       double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-      for (const auto& q : pts) x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
+      for (const auto& q : pts)
+        x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()),
+        y1 = std::max(y1, q.y());
       EXPECT_GE(x0, -kSheetTol_mm);
       EXPECT_GE(y0, -kSheetTol_mm);
       EXPECT_LE(x1, 320 + kSheetTol_mm);
@@ -104,7 +109,8 @@ TEST(Fabricate, WingsSvgIsTrueSizeAndEachCutIsTheWingBeyondItsRootCut) {
       for (const auto& q : wing.outline_m) tip = std::max(tip, 1000.0 * wing.scale * q.x());
       const auto& o = wing.outline_m;
       for (std::size_t i = 0; i < o.size(); ++i) {
-        const Eigen::Vector2d a = 1000.0 * wing.scale * o[i], b = 1000.0 * wing.scale * o[(i + 1) % o.size()];
+        const Eigen::Vector2d a = 1000.0 * wing.scale * o[i],
+                              b = 1000.0 * wing.scale * o[(i + 1) % o.size()];
         for (double u = 0.0; u <= 1.0; u += 1.0 / 4096) {
           const Eigen::Vector2d q = a + u * (b - a);
           if (q.x() >= cut) lo = std::min(lo, q.y()), hi = std::max(hi, q.y());
@@ -155,11 +161,13 @@ TEST(Fabricate, SvgUsesLaserColoursAndHasTheCalibrationSquareAndStickLength) {
 
 TEST(Fabricate, RootCutFollowsTheJointOptions) {
   const Design design = load(kData + "/designs/classic-two-blade.bamboo.json");
-  const JointDimensions d = joint_dimensions(design, "{\"bore_clearance_mm\": 0.4, \"hub_wall_mm\": 2}");
+  const JointDimensions d =
+      joint_dimensions(design, "{\"bore_clearance_mm\": 0.4, \"hub_wall_mm\": 2}");
   EXPECT_NEAR(d.bore_diameter_mm, 4.4, 1e-12);
   EXPECT_NEAR(d.hub_radius_mm, 4.2, 1e-12);
   EXPECT_NEAR(d.root_cut_radius_mm, 4.3, 1e-12);
-  const std::string svg = export_wings_svg(design, "{\"bore_clearance_mm\": 0.4, \"hub_wall_mm\": 2}");
+  const std::string svg =
+      export_wings_svg(design, "{\"bore_clearance_mm\": 0.4, \"hub_wall_mm\": 2}");
   EXPECT_NE(svg.find("data-root-cut-mm=\"4.3\""), std::string::npos);
 }
 
@@ -169,12 +177,13 @@ TEST(Fabricate, JointPlanForEveryExample) {
     const Design design = load(file);
     const auto plan = nlohmann::json::parse(joint_plan_json(design));
     EXPECT_EQ(plan.at("format"), "bamboo-joint-plan");
-    EXPECT_EQ(plan.at("add").size(), design.wings.size() + 1);          // hub + sockets
-    EXPECT_EQ(plan.at("subtract").size(), design.wings.size() + 1);     // bore + slots
+    EXPECT_EQ(plan.at("add").size(), design.wings.size() + 1);       // hub + sockets
+    EXPECT_EQ(plan.at("subtract").size(), design.wings.size() + 1);  // bore + slots
     EXPECT_NEAR(plan.at("dimensions").at("bore_diameter_mm").get<double>(),
                 1000.0 * design.stick.diameter_m + 0.2, 1e-9);
-    const auto holes = nlohmann::json::parse(joint_plan_json(design, "{\"launch_pad_holes\": true}"));
-    EXPECT_EQ(holes.at("subtract").size(), design.wings.size() + 4);    // + three holes
+    const auto holes =
+        nlohmann::json::parse(joint_plan_json(design, "{\"launch_pad_holes\": true}"));
+    EXPECT_EQ(holes.at("subtract").size(), design.wings.size() + 4);  // + three holes
     EXPECT_NO_THROW(build_sheet(design));
   }
 }
@@ -185,22 +194,38 @@ TEST(Fabricate, WingsWhoseSlotsWouldIntersectAreRefused) {
     joint_plan_json(design);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("wings[0] and wings[1]: their slots in the joint would intersect"),
-              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(
+                  "wings[0] and wings[1]: their slots in the joint would intersect"),
+              std::string::npos)
+        << e.what();
   }
 }
 
 TEST(Fabricate, BadOptionsNameTheKey) {
   const Design design = load(kData + "/designs/classic-two-blade.bamboo.json");
   auto message = [&](auto f) {
-    try { f(); } catch (const InputError& e) { return std::string(e.what()); }
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
     return std::string();
   };
-  EXPECT_EQ(message([&] { export_wings_svg(design, "{\"sheet_widht_mm\": 3}"); }), "options.sheet_widht_mm: unknown option");
-  EXPECT_NE(message([&] { export_wings_svg(design, "{\"sheet_width_mm\": 60}"); }).find("options.sheet_width_mm"), std::string::npos);
-  EXPECT_NE(message([&] { joint_plan_json(design, "{\"bore_clearance_mm\": \"x\"}"); }).find("options.bore_clearance_mm"), std::string::npos);
-  EXPECT_NE(message([&] { build_sheet(design, "{\"paper\": \"a5\"}"); }).find("options.paper"), std::string::npos);
-  EXPECT_NE(message([&] { build_sheet(design, "{\"language\": \"fr\"}"); }).find("options.language"), std::string::npos);
+  EXPECT_EQ(message([&] { export_wings_svg(design, "{\"sheet_widht_mm\": 3}"); }),
+            "options.sheet_widht_mm: unknown option");
+  EXPECT_NE(message([&] {
+              export_wings_svg(design, "{\"sheet_width_mm\": 60}");
+            }).find("options.sheet_width_mm"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              joint_plan_json(design, "{\"bore_clearance_mm\": \"x\"}");
+            }).find("options.bore_clearance_mm"),
+            std::string::npos);
+  EXPECT_NE(message([&] { build_sheet(design, "{\"paper\": \"a5\"}"); }).find("options.paper"),
+            std::string::npos);
+  EXPECT_NE(
+      message([&] { build_sheet(design, "{\"language\": \"fr\"}"); }).find("options.language"),
+      std::string::npos);
   EXPECT_NE(message([&] { joint_plan_json(design, "[1]"); }).find("options:"), std::string::npos);
 }
 
@@ -209,13 +234,15 @@ TEST(Fabricate, BuildSheetIsA4OrLetterAndWellFormed) {
   const Element a4 = Xml(build_sheet(design).pages_svg.front()).document();
   EXPECT_EQ(a4.attributes.at("width"), "210mm");
   EXPECT_EQ(a4.attributes.at("height"), "297mm");
-  const Element letter = Xml(build_sheet(design, "{\"paper\": \"letter\"}").pages_svg.front()).document();
+  const Element letter =
+      Xml(build_sheet(design, "{\"paper\": \"letter\"}").pages_svg.front()).document();
   EXPECT_EQ(letter.attributes.at("width"), "215.9mm");
   EXPECT_EQ(letter.attributes.at("viewBox"), "0 0 215.9 279.4");
   std::vector<const Element*> groups;
   collect(a4, "g", groups);
   int gauges = 0;
-  for (const Element* g : groups) gauges += g->attributes.count("class") && g->attributes.at("class") == "angle-gauge";
+  for (const Element* g : groups)
+    gauges += g->attributes.count("class") && g->attributes.at("class") == "angle-gauge";
   EXPECT_GE(gauges, 1);
 }
 

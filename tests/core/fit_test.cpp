@@ -2,6 +2,8 @@
 // The fits here are small (a few flights, few centres) so that the suite stays fast; the full
 // 28-flight, 8-centre fit is tests/bench/fit_bench.cpp. The fit is a correction on the default
 // revolving-plate prior (fit.h); the synthetic reference is a plate with other numbers.
+#include "bamboo/fit.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <string>
 
 #include "bamboo/error.h"
-#include "bamboo/fit.h"
 #include "bamboo/io.h"
 #include "synthetic_plans.h"
 
@@ -22,7 +23,8 @@ using test::plan_of;
 using test::shipped_plan;
 
 // a small training set covering lifting and flat wings, and held-out two-blade and asymmetric ones
-const std::vector<std::string> kSmallTraining = {"classic-20 #1", "four-15 #2", "paddle-25 #1", "flat-wide-0 #1"};
+const std::vector<std::string> kSmallTraining = {"classic-20 #1", "four-15 #2", "paddle-25 #1",
+                                                 "flat-wide-0 #1"};
 // (narrow-12, whose long blades the default model gets worst, keeps the noisy test from passing
 // with the default model alone)
 const std::vector<std::string> kSmallValidation = {"narrow-12 #1", "asymmetric-two #1"};
@@ -47,15 +49,19 @@ double coefficient_error(const std::vector<RecordedFlight>& flights, const AeroM
     SimulationSettings settings;
     settings.duration_s = flight.snapshots.back().t_s - flight.snapshots.front().t_s;
     settings.stop_at_ground = false;
-    const Flight path = simulate(model, reference, launch_from_snapshot(flight.snapshots.front()), settings);
+    const Flight path =
+        simulate(model, reference, launch_from_snapshot(flight.snapshots.front()), settings);
     for (const FlightSample& sample : path.samples) {
       const Eigen::Matrix3d to_body = sample.orientation.toRotationMatrix().transpose();
       std::vector<ElementState> sa, sb;
-      aerodynamic_loads(model.elements, table_a, to_body * sample.velocity_m_s, to_body * sample.omega_rad_s, {}, &sa);
-      aerodynamic_loads(model.elements, table_b, to_body * sample.velocity_m_s, to_body * sample.omega_rad_s, {}, &sb);
+      aerodynamic_loads(model.elements, table_a, to_body * sample.velocity_m_s,
+                        to_body * sample.omega_rad_s, {}, &sa);
+      aerodynamic_loads(model.elements, table_b, to_body * sample.velocity_m_s,
+                        to_body * sample.omega_rad_s, {}, &sb);
       for (std::size_t i = 0; i < sa.size(); ++i) {
         if (sa[i].reynolds <= 0.0 || std::fabs(sa[i].alpha_rad) > max_alpha_rad) continue;
-        const double speed = sa[i].reynolds * kAirViscosity_Pa_s / (kAirDensity_kg_m3 * model.elements.chord_m[i]);
+        const double speed =
+            sa[i].reynolds * kAirViscosity_Pa_s / (kAirDensity_kg_m3 * model.elements.chord_m[i]);
         const double load = speed * speed * model.elements.area_m2[i];
         const double dd = sa[i].coefficients.cd - sb[i].coefficients.cd;
         const double dl = sa[i].coefficients.cl - sb[i].coefficients.cl;
@@ -68,7 +74,8 @@ double coefficient_error(const std::vector<RecordedFlight>& flights, const AeroM
 }
 
 // the expected eq. 8 misfit of `flights` from measurement noise `u` at the compared snapshots
-double expected_noise_misfit(const std::vector<RecordedFlight>& flights, const MeasurementUncertainty& u) {
+double expected_noise_misfit(const std::vector<RecordedFlight>& flights,
+                             const MeasurementUncertainty& u) {
   const MisfitWeights w;
   const double per_snapshot = w.height_per_m2 * u.height_m * u.height_m +
                               3.0 * w.linear_per_m2_s2 * u.velocity_m_s * u.velocity_m_s +
@@ -100,7 +107,8 @@ class CountingSink final : public ProgressSink {
 TEST(FitTest, ReferenceModelReplaysNoiseFreeFlightsExactly) {
   // the initial condition rebuilt from a snapshot is the launch the generator used
   constexpr double kMisfitTol = 1e-6;  // eq. 8 units; rounding of the recorded values only
-  const SyntheticPlan plan = plan_of({"classic-15 #1", "three-25 #2", "flat-three-0 #2", "asymmetric-three #2"}, false);
+  const SyntheticPlan plan =
+      plan_of({"classic-15 #1", "three-25 #2", "flat-three-0 #2", "asymmetric-three #2"}, false);
   const FlightSet set = synthesize_flights(plan);
   const std::vector<FlightMisfit> misfits = flight_misfits(set.flights, plan.reference);
   for (const FlightMisfit& m : misfits) EXPECT_LT(m.misfit, kMisfitTol) << m.name;
@@ -187,8 +195,10 @@ TEST(FitTest, ShippedDataSetIsTheGeneratorsOutput) {
       const FlightSnapshot& y = generated.flights[f].snapshots[i];
       const MeasurementUncertainty& u = shipped.flights[f].uncertainty;
       EXPECT_NEAR(x.height_m, y.height_m, kShareOfNoise * u.height_m) << shipped.flights[f].name;
-      EXPECT_LT((x.velocity_m_s - y.velocity_m_s).norm(), kShareOfNoise * u.velocity_m_s) << shipped.flights[f].name;
-      EXPECT_LT((x.omega_rad_s - y.omega_rad_s).norm(), kShareOfNoise * u.omega_rad_s) << shipped.flights[f].name;
+      EXPECT_LT((x.velocity_m_s - y.velocity_m_s).norm(), kShareOfNoise * u.velocity_m_s)
+          << shipped.flights[f].name;
+      EXPECT_LT((x.omega_rad_s - y.omega_rad_s).norm(), kShareOfNoise * u.omega_rad_s)
+          << shipped.flights[f].name;
     }
   }
 }
@@ -215,22 +225,31 @@ TEST(FitTest, RecoversTheReferenceFromNoiseFreeFlights) {
   const FlightSet training = synthesize_flights(train_plan);
   const FlightSet validation = synthesize_flights(plan_of(kSmallValidation, false));
   SilentProgress silent;
-  const FitResult fit = fit_aero(training.flights, small_fit_options(3), silent, validation.flights);
+  const FitResult fit =
+      fit_aero(training.flights, small_fit_options(3), silent, validation.flights);
   ASSERT_EQ(fit.stages.size(), 3u);
-  const double held_out_default = total_misfit(flight_misfits(validation.flights, default_aero_model()));
+  const double held_out_default =
+      total_misfit(flight_misfits(validation.flights, default_aero_model()));
   const double held_out_fit = total_misfit(flight_misfits(validation.flights, fit.model));
-  EXPECT_LT(held_out_fit, kHeldOutShare * held_out_default) << "default " << held_out_default << ", fit " << held_out_fit;
+  EXPECT_LT(held_out_fit, kHeldOutShare * held_out_default)
+      << "default " << held_out_default << ", fit " << held_out_fit;
   const double noise_level = expected_noise_misfit(validation.flights, shipped_plan().noise);
-  EXPECT_LT(held_out_fit, kHeldOutNoiseShare * noise_level) << "noise alone would give " << noise_level;
+  EXPECT_LT(held_out_fit, kHeldOutNoiseShare * noise_level)
+      << "noise alone would give " << noise_level;
   // the fit starts from the prior (the default model); the coefficients must come closer
-  const double error_start = coefficient_error(training.flights, train_plan.reference, default_aero_model(), train_plan.reference);
-  const double error_fit = coefficient_error(training.flights, train_plan.reference, fit.model, train_plan.reference);
-  EXPECT_LT(error_fit, kCoefficientShare * error_start) << "start " << error_start << ", fit " << error_fit;
-  const double core_start = coefficient_error(training.flights, train_plan.reference, default_aero_model(),
-                                              train_plan.reference, kCoreAlpha_rad);
+  const double error_start = coefficient_error(training.flights, train_plan.reference,
+                                               default_aero_model(), train_plan.reference);
+  const double error_fit =
+      coefficient_error(training.flights, train_plan.reference, fit.model, train_plan.reference);
+  EXPECT_LT(error_fit, kCoefficientShare * error_start)
+      << "start " << error_start << ", fit " << error_fit;
+  const double core_start =
+      coefficient_error(training.flights, train_plan.reference, default_aero_model(),
+                        train_plan.reference, kCoreAlpha_rad);
   const double core_fit = coefficient_error(training.flights, train_plan.reference, fit.model,
                                             train_plan.reference, kCoreAlpha_rad);
-  EXPECT_LT(core_fit, kCoreCoefficientShare * core_start) << "start " << core_start << ", fit " << core_fit;
+  EXPECT_LT(core_fit, kCoreCoefficientShare * core_start)
+      << "start " << core_start << ", fit " << core_fit;
   // each stage starts from the previous optimum, so the training misfit never rises
   for (std::size_t k = 1; k < fit.stages.size(); ++k) {
     EXPECT_LE(fit.stages[k].training_misfit, fit.stages[k - 1].training_misfit) << "stage " << k;
@@ -247,10 +266,12 @@ TEST(FitTest, WithNoiseHeldOutMisfitFallsToTheNoiseLevel) {
   const FlightSet training = synthesize_flights(train_plan);
   const FlightSet validation = synthesize_flights(plan_of(kSmallValidation, true));
   SilentProgress silent;
-  const FitResult fit = fit_aero(training.flights, small_fit_options(3), silent, validation.flights);
+  const FitResult fit =
+      fit_aero(training.flights, small_fit_options(3), silent, validation.flights);
   ASSERT_EQ(fit.stages.size(), 3u);
   const double noise_level = total_misfit(flight_misfits(validation.flights, train_plan.reference));
-  const double held_out_default = total_misfit(flight_misfits(validation.flights, default_aero_model()));
+  const double held_out_default =
+      total_misfit(flight_misfits(validation.flights, default_aero_model()));
   // The first stage (the prior and one centre) already reaches 1.4 times the noise level on
   // these flights, whose snapshots now stop where the model stops holding (the copter still
   // spinning, as the paper filmed them): the later centres can only fit noise, so they may not
@@ -260,10 +281,13 @@ TEST(FitTest, WithNoiseHeldOutMisfitFallsToTheNoiseLevel) {
   // the snapshots were cut at the model's validity the first stage was far above the noise
   // level and this asserted a strict fall.
   constexpr double kLaterStageSlack = 1.2;
-  EXPECT_LT(fit.stages.back().validation_misfit, kLaterStageSlack * fit.stages.front().validation_misfit);
+  EXPECT_LT(fit.stages.back().validation_misfit,
+            kLaterStageSlack * fit.stages.front().validation_misfit);
   EXPECT_LT(fit.stages.back().validation_misfit, held_out_default)
-      << "first " << fit.stages.front().validation_misfit << ", last " << fit.stages.back().validation_misfit;
-  EXPECT_LT(fit.stages.back().validation_misfit, kNoiseLevelFactor * noise_level) << "noise level " << noise_level;
+      << "first " << fit.stages.front().validation_misfit << ", last "
+      << fit.stages.back().validation_misfit;
+  EXPECT_LT(fit.stages.back().validation_misfit, kNoiseLevelFactor * noise_level)
+      << "noise level " << noise_level;
 }
 
 TEST(FitTest, CancelReturnsTheBestSoFar) {
@@ -348,7 +372,8 @@ TEST(FitFileTest, RejectsABadPriorNamingTheField) {
     return good.substr(0, at) + to + good.substr(at + from.size());
   };
   const std::map<std::string, std::string> cases = {
-      {with("\"model\": \"revolving-plate\"", "\"model\": \"rbf\""), "prior.model: expected \"revolving-plate\""},
+      {with("\"model\": \"revolving-plate\"", "\"model\": \"rbf\""),
+       "prior.model: expected \"revolving-plate\""},
       {with("\"cl_max\": 1.5", "\"cl_max\": -1"), "prior.parameters.cl_max: "},
       {with("\"friction\": 3.0", "\"friction\": \"x\""), "prior.parameters.friction: not a number"},
       {with("\"prior\": {", "\"prior\": 3, \"x\": {"), "prior: expected an object"},
@@ -358,7 +383,8 @@ TEST(FitFileTest, RejectsABadPriorNamingTheField) {
       read_aero_json(text);
       ADD_FAILURE() << "accepted; expected " << expected;
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what() << "\nexpected: " << expected;
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
+          << e.what() << "\nexpected: " << expected;
     }
   }
 }
@@ -368,7 +394,8 @@ TEST(FitFileTest, FixedGridTableHoldsTheModel) {
   // prior model with weights of a few tenths to the simulator's table tolerance
   const AeroModel m = prior_rbf();
   const CoefficientTable adaptive(m);
-  const CoefficientTable fixed(m, std::max(90, adaptive.alpha_count() - 1), std::max(128, adaptive.reynolds_count() - 1));
+  const CoefficientTable fixed(m, std::max(90, adaptive.alpha_count() - 1),
+                               std::max(128, adaptive.reynolds_count() - 1));
   double worst = 0.0;
   for (int i = -180; i <= 180; ++i) {
     for (int j = 0; j <= 97; ++j) {
@@ -389,7 +416,8 @@ TEST(FitFileTest, FixedGridTableHoldsTheModel) {
 
 TEST(FitTest, FromZeroFitsTheRbfAloneAndWritesNoPrior) {
   // the paper's variant: c from zero, drag weights >= 0, Re range of the data
-  const FlightSet training = synthesize_flights(plan_of({"classic-20 #1", "flat-wide-0 #1"}, false));
+  const FlightSet training =
+      synthesize_flights(plan_of({"classic-20 #1", "flat-wide-0 #1"}, false));
   FitOptions options = small_fit_options(1);
   options.correct_prior = false;
   SilentProgress silent;
@@ -398,7 +426,8 @@ TEST(FitTest, FromZeroFitsTheRbfAloneAndWritesNoPrior) {
   EXPECT_FALSE(fit.model.rbf_on_plate);
   EXPECT_GE(fit.model.rbf.centers[0].cd_weight, 0.0);
   EXPECT_EQ(write_aero_json(fit.model).find("prior"), std::string::npos);
-  EXPECT_LT(fit.model.reynolds_min, default_aero_model().reynolds_min);  // slow elements near the stick
+  EXPECT_LT(fit.model.reynolds_min,
+            default_aero_model().reynolds_min);  // slow elements near the stick
 }
 
 // ---- the file formats ----
@@ -486,26 +515,35 @@ TEST(FlightsFormatTest, RejectsBadFilesNamingTheField) {
     return good.substr(0, at) + to + good.substr(at + from.size());
   };
   const std::map<std::string, std::string> cases = {
-      {with("\"height_m\": 1.6,", "\"height_m\": \"abc\","), "flights[0].snapshots[1].height_m: not a number"},
+      {with("\"height_m\": 1.6,", "\"height_m\": \"abc\","),
+       "flights[0].snapshots[1].height_m: not a number"},
       {with("{\"t_s\": 0.2,", "{"), "flights[0].snapshots[1].t_s: missing"},
       {with("\"t_s\": 0.4", "\"t_s\": 0.1"), "flights[0].snapshots[2].t_s: 0.1 s is not after"},
-      {with("\"height_m\": 1.62", "\"height_m\": -1"), "flights[0].snapshots[2].height_m: -1 is outside"},
+      {with("\"height_m\": 1.62", "\"height_m\": -1"),
+       "flights[0].snapshots[2].height_m: -1 is outside"},
       {with("\"velocity_m_s\": [0, -0.2, 0]", "\"velocity_m_s\": [0, -0.2]"),
        "flights[0].snapshots[2].velocity_m_s: expected [x, y, z]"},
       {with("\"omega_rad_s\": [0, 70, 0]", "\"omega_rad_s\": [0, true, 0]"),
        "flights[1].snapshots[1].omega_rad_s[1]: not a number"},
-      {with("\"role\": \"validation\"", "\"role\": \"test\""), "flights[1].role: expected \"training\" or"},
-      {with("\"design\": \"designs/heldout-swept-18.bamboo.json\"", "\"design\": \"designs/none.bamboo.json\""),
+      {with("\"role\": \"validation\"", "\"role\": \"test\""),
+       "flights[1].role: expected \"training\" or"},
+      {with("\"design\": \"designs/heldout-swept-18.bamboo.json\"",
+            "\"design\": \"designs/none.bamboo.json\""),
        "flights[1].design: "},
       {with("\"design\": \"designs/heldout-swept-18.bamboo.json\"", "\"design\": 7"),
        "flights[1].design: expected a path or an embedded design"},
-      {with("\"design\": \"designs/heldout-swept-18.bamboo.json\"", "\"design\": {\"format\": \"x\"}"),
+      {with("\"design\": \"designs/heldout-swept-18.bamboo.json\"",
+            "\"design\": {\"format\": \"x\"}"),
        "flights[1].design: format"},
-      {with(",\n       {\"t_s\": 0.3, \"height_m\": 1.6, \"velocity_m_s\": [0, 0.1, 0], \"omega_rad_s\": [0, 70, 0]}", ""),
+      {with(",\n       {\"t_s\": 0.3, \"height_m\": 1.6, \"velocity_m_s\": [0, 0.1, 0], "
+            "\"omega_rad_s\": [0, 70, 0]}",
+            ""),
        "flights[1].snapshots: 1 snapshot(s), need at least 2"},
       {with("\"t_s\": 0.3", "\"t_s\": 30"), "flights[1].snapshots: span 30 s"},
-      {with("\"omega_rad_s\": 4}", "\"omega_rad_s\": -4}"), "uncertainty.omega_rad_s: -4 is outside"},
-      {with("bamboo-copter-flights", "bamboo-copter-design"), "format: expected \"bamboo-copter-flights\""},
+      {with("\"omega_rad_s\": 4}", "\"omega_rad_s\": -4}"),
+       "uncertainty.omega_rad_s: -4 is outside"},
+      {with("bamboo-copter-flights", "bamboo-copter-design"),
+       "format: expected \"bamboo-copter-flights\""},
       {with("\"version\": 1", "\"version\": 2"), "version: unsupported 2"},
       {with("\"flights\": [", "\"flights\": 3, \"x\": ["), "flights: expected an array"},
       {good.substr(0, 100), "json: "},
@@ -515,7 +553,8 @@ TEST(FlightsFormatTest, RejectsBadFilesNamingTheField) {
       read_flights_json(text, from_flights_dir);
       ADD_FAILURE() << "accepted; expected " << expected;
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what() << "\nexpected: " << expected;
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
+          << e.what() << "\nexpected: " << expected;
     }
   }
   // a path needs a resolver (the browser embeds designs)
@@ -532,7 +571,8 @@ TEST(FlightsFormatTest, RejectsBadCsvNamingLineAndColumn) {
       {header + row1 + "a,,0.2,1.6,0,80,9\n", "line 3: 7 cells, the header has 6"},
       {header + row1, "flight a.snapshots: 1 snapshot(s)"},
       {header + "b,designs/none.bamboo.json,0,1.5,0,160\n", "line 2, column design: "},
-      {header + row1 + "a,designs/train-three-20.bamboo.json,0.2,1.6,0,80\n", "line 3, column design: flight a already flew"},
+      {header + row1 + "a,designs/train-three-20.bamboo.json,0.2,1.6,0,80\n",
+       "line 3, column design: flight a already flew"},
       {header + row1 + ",,0.2,1.6,0,80\n", "line 3, column flight: empty"},
       {header + row1 + "a,,0.2,1.6,0,\"80\n", "line 3: unterminated quote"},
       {"# only a comment\n", "csv: no header line"},
@@ -542,7 +582,8 @@ TEST(FlightsFormatTest, RejectsBadCsvNamingLineAndColumn) {
       read_flights_csv(text, from_flights_dir);
       ADD_FAILURE() << "accepted; expected " << expected;
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what() << "\nexpected: " << expected;
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
+          << e.what() << "\nexpected: " << expected;
     }
   }
 }

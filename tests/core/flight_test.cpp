@@ -1,12 +1,13 @@
 // Rigid-body flight (paper eqs. 5-6): closed forms, conservation laws, Euler's equations,
 // convergence and mirror symmetry.
+#include "bamboo/flight.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "bamboo/flight.h"
 #include "test_designs.h"
 
 namespace bamboo {
@@ -56,7 +57,8 @@ FlightModel bare_body(const Eigen::Vector3d& moments) {
 constexpr double kConservationStep_s = 0.0005;
 constexpr double kEnergyTol = 1e-5;  // relative, over 10 s (measured: 2e-6 tumbling, 1e-10 stable)
 
-double torque_free_drift(const FlightModel& model, const Eigen::Vector3d& omega_body, double* energy_drift) {
+double torque_free_drift(const FlightModel& model, const Eigen::Vector3d& omega_body,
+                         double* energy_drift) {
   SimulationSettings s;
   s.dt_s = kConservationStep_s;
   s.aerodynamics = false;
@@ -69,15 +71,17 @@ double torque_free_drift(const FlightModel& model, const Eigen::Vector3d& omega_
   double max_axis_angle = 0.0, max_energy = 0.0;
   for (std::size_t k = 0; k < f.samples.size(); ++k) {
     const FlightSample& x = f.samples[k];
-    EXPECT_LT((x.angular_momentum - first.angular_momentum).norm(), 1e-12 * first.angular_momentum.norm())
+    EXPECT_LT((x.angular_momentum - first.angular_momentum).norm(),
+              1e-12 * first.angular_momentum.norm())
         << "step " << k;
     const double de = (x.kinetic_energy_J - first.kinetic_energy_J) / first.kinetic_energy_J;
     EXPECT_LT(de, kEnergyTol) << "energy grew at sample " << k;
     max_energy = std::max(max_energy, std::abs(de));
     // angle between the spin axis (body Y in the world) and the fixed angular momentum
     const Eigen::Vector3d axis = x.orientation * Eigen::Vector3d::UnitY();
-    max_axis_angle = std::max(max_axis_angle,
-                              std::acos(std::clamp(axis.dot(first.angular_momentum.normalized()), -1.0, 1.0)));
+    max_axis_angle =
+        std::max(max_axis_angle,
+                 std::acos(std::clamp(axis.dot(first.angular_momentum.normalized()), -1.0, 1.0)));
   }
   *energy_drift = max_energy;
   return max_axis_angle;
@@ -86,15 +90,18 @@ double torque_free_drift(const FlightModel& model, const Eigen::Vector3d& omega_
 // Spin about the largest or smallest principal axis is stable, about the intermediate one it
 // tumbles (the tennis-racket theorem). A 1% perturbation of the spin axis.
 TEST(FlightTest, TorqueFreeSpinConservesAndObeysEuler) {
-  constexpr double kStableAngle_rad = 0.05;    // stays within ~3 degrees
-  constexpr double kTumbleAngle_rad = 1.0;     // leaves by more than ~57 degrees
+  constexpr double kStableAngle_rad = 0.05;  // stays within ~3 degrees
+  constexpr double kTumbleAngle_rad = 1.0;   // leaves by more than ~57 degrees
   const Eigen::Vector3d omega(1.6, 160.0, 0.8);
   double drift = 0.0;
-  EXPECT_LT(torque_free_drift(bare_body({2e-6, 1e-6, 3e-6}), omega, &drift), kStableAngle_rad) << "Y smallest";
+  EXPECT_LT(torque_free_drift(bare_body({2e-6, 1e-6, 3e-6}), omega, &drift), kStableAngle_rad)
+      << "Y smallest";
   EXPECT_LT(drift, kEnergyTol);
-  EXPECT_LT(torque_free_drift(bare_body({2e-6, 5e-6, 3e-6}), omega, &drift), kStableAngle_rad) << "Y largest";
+  EXPECT_LT(torque_free_drift(bare_body({2e-6, 5e-6, 3e-6}), omega, &drift), kStableAngle_rad)
+      << "Y largest";
   EXPECT_LT(drift, kEnergyTol);
-  EXPECT_GT(torque_free_drift(bare_body({1e-6, 2e-6, 3e-6}), omega, &drift), kTumbleAngle_rad) << "Y intermediate";
+  EXPECT_GT(torque_free_drift(bare_body({1e-6, 2e-6, 3e-6}), omega, &drift), kTumbleAngle_rad)
+      << "Y intermediate";
   EXPECT_LT(drift, kEnergyTol);
 }
 
@@ -120,7 +127,8 @@ TEST(FlightTest, ConvergesInTimeStep) {
       peaks.push_back(simulate(model, default_table(), paper_launch(), s).max_height_m);
     }
     const bool tumbling = std::string(name) == "intermediate-axis";
-    EXPECT_LT(std::abs(peaks[0] - peaks[3]), tumbling ? kTumblingHeightTol_m : kHeightTol_m) << name;
+    EXPECT_LT(std::abs(peaks[0] - peaks[3]), tumbling ? kTumblingHeightTol_m : kHeightTol_m)
+        << name;
     EXPECT_LT(std::abs(peaks[1] - peaks[3]), kHeightTol_m) << name;
     EXPECT_LE(std::abs(peaks[1] - peaks[3]), std::abs(peaks[0] - peaks[3]) + 1e-6) << name;
   }
@@ -132,7 +140,8 @@ TEST(FlightTest, ConvergesInElementCount) {
   SimulationSettings s;
   std::vector<double> peaks;
   for (int n : {10, 20, 40, 80}) {
-    peaks.push_back(simulate(make_flight_model(d, n), default_table(), paper_launch(), s).max_height_m);
+    peaks.push_back(
+        simulate(make_flight_model(d, n), default_table(), paper_launch(), s).max_height_m);
   }
   EXPECT_LT(std::abs(peaks[0] - peaks[3]), kHeightTol_m);
   EXPECT_LT(std::abs(peaks[2] - peaks[3]), std::abs(peaks[0] - peaks[3]));
@@ -158,7 +167,8 @@ TEST(FlightTest, MirroredDesignSpunTheOtherWayFliesTheSame) {
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
     EXPECT_NEAR(a.samples[k].height_m(), b.samples[k].height_m(), kHeightTol_m) << "sample " << k;
-    EXPECT_NEAR(a.samples[k].position_m.z(), -b.samples[k].position_m.z(), kHeightTol_m) << "sample " << k;
+    EXPECT_NEAR(a.samples[k].position_m.z(), -b.samples[k].position_m.z(), kHeightTol_m)
+        << "sample " << k;
   }
   EXPECT_EQ(a.failed, b.failed);
 }

@@ -1,11 +1,12 @@
 // Aerodynamic loads (paper eqs. 2-4) against a fine strip-theory integral and symmetries.
+#include "bamboo/forces.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
-#include "bamboo/forces.h"
 #include "bamboo/mass.h"
 #include "test_designs.h"
 
@@ -13,8 +14,8 @@ namespace bamboo {
 namespace {
 
 struct Loads {
-  double thrust_N = 0.0;   // along +Y
-  double torque_N_m = 0.0; // about +Y
+  double thrust_N = 0.0;    // along +Y
+  double torque_N_m = 0.0;  // about +Y
 };
 
 // The blade cut into nx x ny tiny panels, each with the forces of eqs. 1-4 at its own
@@ -64,8 +65,8 @@ TEST(ForcesTest, HoverMatchesStripTheory) {
   const CoefficientTable table(default_aero_model());
   const double omega = 160.0;
   const Loads strip = strip_theory(d, table, omega, 800, 40);
-  ASSERT_GT(strip.thrust_N, 0.0);   // positive mounting angle lifts
-  ASSERT_LT(strip.torque_N_m, 0.0); // drag resists the spin
+  ASSERT_GT(strip.thrust_N, 0.0);    // positive mounting angle lifts
+  ASSERT_LT(strip.torque_N_m, 0.0);  // drag resists the spin
   double previous_error = 1e9;
   for (int n : {10, 20, 40}) {
     const Loads e = element_loads(d, table, omega, n);
@@ -86,8 +87,8 @@ TEST(ForcesTest, HoverThrustClosedForm) {
   for (Wing& w : d.wings) w.outline_m = test::rectangle(x0, x1, chord / 2);
   const CoefficientTable table(default_aero_model());
   const double cl = evaluate(default_aero_model(), theta, 1e4).cl;
-  const double expected = 2 * 0.5 * kAirDensity_kg_m3 * omega * omega * chord * cl *
-                          (x1 * x1 * x1 - x0 * x0 * x0) / 3;
+  const double expected =
+      2 * 0.5 * kAirDensity_kg_m3 * omega * omega * chord * cl * (x1 * x1 * x1 - x0 * x0 * x0) / 3;
   EXPECT_NEAR(element_loads(d, table, omega, 40).thrust_N, expected, kTol * expected);
 }
 
@@ -129,9 +130,11 @@ TEST(ForcesTest, AngleOfAttackMatchesAtan2) {
 TEST(ForcesTest, AtRestThereIsNoForce) {
   const CoefficientTable table(default_aero_model());
   const Design d = test::rotor(2);
-  const ElementSet set = make_element_set(wing_elements(d, 10), mass_properties(d).center_of_mass_m);
+  const ElementSet set =
+      make_element_set(wing_elements(d, 10), mass_properties(d).center_of_mass_m);
   std::vector<ElementState> states;
-  const AeroLoads l = aerodynamic_loads(set, table, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), {}, &states);
+  const AeroLoads l =
+      aerodynamic_loads(set, table, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), {}, &states);
   EXPECT_EQ(l.force_N.norm(), 0.0);
   EXPECT_EQ(states.size(), set.area_m2.size());
 }
@@ -140,9 +143,11 @@ TEST(ForcesTest, AtRestThereIsNoForce) {
 TEST(ForcesTest, FlatFallIsPureDrag) {
   const CoefficientTable table(default_aero_model());
   const Design d = test::rotor(2, 0.08, 0.02, 0.0);
-  const ElementSet set = make_element_set(wing_elements(d, 10), mass_properties(d).center_of_mass_m);
+  const ElementSet set =
+      make_element_set(wing_elements(d, 10), mass_properties(d).center_of_mass_m);
   std::vector<ElementState> states;
-  const AeroLoads l = aerodynamic_loads(set, table, {0.0, -2.0, 0.0}, Eigen::Vector3d::Zero(), {}, &states);
+  const AeroLoads l =
+      aerodynamic_loads(set, table, {0.0, -2.0, 0.0}, Eigen::Vector3d::Zero(), {}, &states);
   EXPECT_GT(l.force_N.y(), 0.0);
   EXPECT_NEAR(l.force_N.x(), 0.0, 1e-12);
   for (const ElementState& s : states) EXPECT_NEAR(s.alpha_rad, kPi / 2, 1e-9);

@@ -94,7 +94,8 @@ struct TiltedState {
 // The element loop's own derivatives with respect to the gradient against central differences.
 TEST(InflowTest, GradientResponseMatchesFiniteDifferences) {
   constexpr double kStep_m_s = 1e-5;
-  constexpr double kTol = 1e-4;  // of each column's size: a difference may cross a table cell's edge
+  constexpr double kTol =
+      1e-4;  // of each column's size: a difference may cross a table cell's edge
   const CoefficientTable table(default_aero_model());
   for (const char* stem : {"four-blade", "freeform-asymmetric"}) {
     const FlightModel model = make_flight_model(test::example(stem));
@@ -109,10 +110,12 @@ TEST(InflowTest, GradientResponseMatchesFiniteDifferences) {
       BodyInflow up = inflow, down = inflow;
       up.gradient_m_s[axis] = kStep_m_s;
       down.gradient_m_s[axis] = -kStep_m_s;
-      const AeroLoads a = aerodynamic_loads(model.elements, table, x.velocity_m_s, x.omega_rad_s, up);
+      const AeroLoads a =
+          aerodynamic_loads(model.elements, table, x.velocity_m_s, x.omega_rad_s, up);
       const AeroLoads b =
           aerodynamic_loads(model.elements, table, x.velocity_m_s, x.omega_rad_s, down);
-      const auto check = [&](const Eigen::Vector3d& diff, const Eigen::Matrix3d& m, const char* what) {
+      const auto check = [&](const Eigen::Vector3d& diff, const Eigen::Matrix3d& m,
+                             const char* what) {
         const Eigen::Vector3d numeric = diff / (2 * kStep_m_s);
         EXPECT_LT((numeric - m.col(axis)).norm(), kTol * numeric.norm())
             << stem << " " << what << " along " << axis;

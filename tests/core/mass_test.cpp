@@ -1,11 +1,12 @@
 // Mass properties against textbook formulas (thin rectangular plate, solid cylinder).
+#include "bamboo/mass.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
-#include "bamboo/mass.h"
 #include "test_designs.h"
 
 namespace bamboo {
@@ -43,7 +44,7 @@ TEST(MassTest, SolidCylinderMatchesTextbook) {
 TEST(MassTest, RectangularPlateMatchesTextbook) {
   Design d = stick_only();
   d.stick.density_kg_m3 = 1e-30;
-  d.board.thickness_m = 1e-6;  // thin: the tau^2/12 term is negligible at this tolerance
+  d.board.thickness_m = 1e-6;       // thin: the tau^2/12 term is negligible at this tolerance
   const double a = 0.08, b = 0.02;  // radial length, chord
   Wing w;
   w.outline_m = test::rectangle(0.01, 0.01 + a, b / 2);

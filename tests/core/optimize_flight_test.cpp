@@ -208,7 +208,8 @@ TEST(OptimizeFlightTest, ThePapersStillAirFliesEveryFlightWithoutTheWake) {
   const OptimizeResult r = optimize_design(classic, default_table(), settings);
   SimulationSettings still;
   still.inflow = false;
-  const Flight check = simulate(make_flight_model(r.design), default_table(), launch_of(r.design), still);
+  const Flight check =
+      simulate(make_flight_model(r.design), default_table(), launch_of(r.design), still);
   EXPECT_DOUBLE_EQ(r.flight_after.max_height_m, check.max_height_m);
   FlightGoalSettings wake;
   FlightGoalSettings still_goal;

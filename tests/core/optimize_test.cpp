@@ -1,6 +1,8 @@
 // Optimisation (paper 6): the cost terms against their definitions, the workflow on the
 // examples that do not fly, monotone stages, small changes to a design that already flies,
 // cancellation, buildable bounds and the `bamboo optimize` command.
+#include "bamboo/optimize.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,23 +16,22 @@
 
 #include "bamboo/error.h"
 #include "bamboo/io.h"
-#include "bamboo/optimize.h"
 #include "test_designs.h"
 
 namespace bamboo {
 namespace {
 
-constexpr double kCenterTol_m = 0.0005;               // the optimised COM within 0.5 mm of the stick
-constexpr double kAxisTol_rad = deg_to_rad(1.0);      // stick within 1 degree of I_a or I_c
-constexpr double kStableFor_s = 3.0;                  // no failure for 3 s
-constexpr double kFormulaTol = 1e-12;                 // relative, the same arithmetic
+constexpr double kCenterTol_m = 0.0005;           // the optimised COM within 0.5 mm of the stick
+constexpr double kAxisTol_rad = deg_to_rad(1.0);  // stick within 1 degree of I_a or I_c
+constexpr double kStableFor_s = 3.0;              // no failure for 3 s
+constexpr double kFormulaTol = 1e-12;             // relative, the same arithmetic
 // the classic design already flies: bounds on how far the optimiser may move it. The paper's
 // flight-quality weights (eq. 15: w_up 5.3, w_drag 6000) value thrust over drag torque, so the
 // 7-degree classic is steepened to about 13 degrees (it climbs 24 cm higher but spins down
 // sooner); 6 degrees was the bound for the old 20-degree classic, which moved 3.8 degrees.
 constexpr double kClassicAngleChange_rad = deg_to_rad(7.0);
 constexpr double kClassicDirectionChange_rad = deg_to_rad(1.0);
-constexpr double kClassicLengthChange = 0.05;          // relative
+constexpr double kClassicLengthChange = 0.05;  // relative
 constexpr double kClassicScaleChange = 1e-6;
 
 const CoefficientTable& default_table() {
@@ -88,12 +89,12 @@ TEST(OptimizeTest, SpinQualityFollowsEquations12To14) {
     const int axis = principal_axis_nearest_stick(props);
     ASSERT_NE(axis, 1);
     EXPECT_EQ(c.spin_axis, axis);
-    const double f = axis == 0 ? (b / a) * (b / a) + (s / a) * (s / a)    // eq. 12
-                               : (s / a) * (s / a) + (s / b) * (s / b);   // eq. 13
+    const double f = axis == 0 ? (b / a) * (b / a) + (s / a) * (s / a)   // eq. 12
+                               : (s / a) * (s / a) + (s / b) * (s / b);  // eq. 13
     EXPECT_NEAR(c.stability, f, kFormulaTol * f);
     const double spin = 1000.0 * c.center_m + 0.1 * c.angle_rad + 1.0 * f;  // eq. 14
     EXPECT_NEAR(c.spin, spin, kFormulaTol * spin);
-    const double total = c.spin + c.flight + 0.4 * c.length_preserve;       // eq. 11
+    const double total = c.spin + c.flight + 0.4 * c.length_preserve;  // eq. 11
     EXPECT_NEAR(c.total, total, kFormulaTol * std::abs(total));
   }
   EXPECT_EQ(principal_axis_nearest_stick(mass_properties(test::rotor(2))), 2);
@@ -106,7 +107,7 @@ TEST(OptimizeTest, FlightSamplesAreThePaperCountAroundTheLaunch) {
   EXPECT_EQ(samples.size(), 84u);  // 28 x 3, as the paper's S
   for (const FlightStateSample& s : samples) {
     EXPECT_NEAR(s.up.norm(), 1.0, kUnitTol);
-    EXPECT_NEAR(std::acos(s.up.y()), deg_to_rad(5.0), kUnitTol);  // the paper's launch tilt
+    EXPECT_NEAR(std::acos(s.up.y()), deg_to_rad(5.0), kUnitTol);    // the paper's launch tilt
     EXPECT_NEAR(s.velocity_m_s.cross(s.up).norm(), 0.0, kUnitTol);  // vertical in the world
     EXPECT_GT(s.omega_rad_s.y(), 0.0);
   }
@@ -118,7 +119,8 @@ TEST(OptimizeTest, FlightCostRewardsLiftAndPenalisesDrag) {
   const CostTerms c = cost_terms(d, d, default_table(), OptimizeSettings{});
   EXPECT_GT(c.up, 0.0);
   EXPECT_GT(c.drag, 0.0);
-  EXPECT_NEAR(c.flight, -5.3 * c.up + 6000.0 * c.drag, kFormulaTol * (5.3 * c.up + 6000.0 * c.drag));
+  EXPECT_NEAR(c.flight, -5.3 * c.up + 6000.0 * c.drag,
+              kFormulaTol * (5.3 * c.up + 6000.0 * c.drag));
   // a wing mounted upside down pushes down: the signed square must not reward that
   Design down = d;
   for (Wing& w : down.wings) w.mounting_angle_rad = -w.mounting_angle_rad;
@@ -158,7 +160,8 @@ TEST_P(FailingExample, EveryStageCostIsNonIncreasing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, FailingExample,
-                         ::testing::Values("off-axis.bamboo.json", "intermediate-axis.bamboo.json"));
+                         ::testing::Values("off-axis.bamboo.json",
+                                           "intermediate-axis.bamboo.json"));
 
 OptimizeSettings paper_goal() {
   OptimizeSettings settings;
@@ -176,7 +179,8 @@ TEST(OptimizeTest, ClassicDesignChangesOnlyALittleUnderThePaperGoal) {
     const Wing& a = original.wings[j];
     const Wing& b = r.design.wings[j];
     EXPECT_NEAR(b.mounting_angle_rad, a.mounting_angle_rad, kClassicAngleChange_rad) << j;
-    EXPECT_NEAR(b.mounting_direction_rad, a.mounting_direction_rad, kClassicDirectionChange_rad) << j;
+    EXPECT_NEAR(b.mounting_direction_rad, a.mounting_direction_rad, kClassicDirectionChange_rad)
+        << j;
     EXPECT_NEAR(b.scale, a.scale, kClassicScaleChange) << j;
   }
   EXPECT_FALSE(r.flight_after.failed);
@@ -204,11 +208,12 @@ TEST(OptimizeTest, ProgressNamesEveryStageOfEitherGoal) {
     OptimizeSettings settings;
     settings.goal = goal;
     Counting sink(1 << 30);
-    const OptimizeResult r = optimize_design(example("intermediate-axis.bamboo.json"), default_table(),
-                                             settings, &sink);
+    const OptimizeResult r =
+        optimize_design(example("intermediate-axis.bamboo.json"), default_table(), settings, &sink);
     EXPECT_FALSE(r.cancelled);
     const char* third = goal == OptimizeGoal::kFlight ? "flight goal" : "spin and flight quality";
-    for (const char* stage : {"translational alignment", "angular alignment", third, "flight check"}) {
+    for (const char* stage :
+         {"translational alignment", "angular alignment", third, "flight check"}) {
       EXPECT_NE(std::find(sink.stages.begin(), sink.stages.end(), stage), sink.stages.end())
           << goal_name(goal) << ": " << stage;
     }
@@ -220,7 +225,7 @@ TEST(OptimizeTest, BoundsRejectCrossingWingsAndUnbuildableRanges) {
   const OptimizeBounds bounds;
   EXPECT_TRUE(within_bounds(original, original, bounds));
 
-  Design apart = original;     // the second wing swung to 90 degrees: still clear
+  Design apart = original;  // the second wing swung to 90 degrees: still clear
   apart.wings[1].mounting_direction_rad = deg_to_rad(90.0);
   EXPECT_TRUE(within_bounds(apart, original, bounds));
   Design crossing = original;  // swung onto the first at a steeper angle: the plates cut
@@ -278,7 +283,8 @@ TEST(OptimizeTest, CommandWritesTheDesignAndReportsBeforeAndAfter) {
   EXPECT_LT(mass_properties(written).com_to_stick_axis_m, kCenterTol_m);
   std::remove(out.c_str());
 
-  run_cli("optimize " + std::string(BAMBOO_DATA_DIR) + "/designs/invalid/self-intersecting.json -o " + out,
+  run_cli("optimize " + std::string(BAMBOO_DATA_DIR) +
+              "/designs/invalid/self-intersecting.json -o " + out,
           &status);
   EXPECT_EQ(status, 2);
   run_cli("optimize " + in, &status);  // no -o
@@ -289,17 +295,19 @@ TEST(OptimizeTest, CommandTakesTheGoalAndThePreference) {
   const std::string in = std::string(BAMBOO_DATA_DIR) + "/designs/classic-two-blade.bamboo.json";
   const std::string out = ::testing::TempDir() + "optimize_goal_test.bamboo.json";
   int status = -1;
-  const nlohmann::json paper = nlohmann::json::parse(run_cli("optimize " + in + " -o " + out + " --goal paper", &status));
+  const nlohmann::json paper =
+      nlohmann::json::parse(run_cli("optimize " + in + " -o " + out + " --goal paper", &status));
   ASSERT_EQ(status, 0);
   EXPECT_EQ(paper["goal"], "paper");
   EXPECT_EQ(paper["stages"][2]["stage"], "spin and flight quality");
-  const nlohmann::json flight =
-      nlohmann::json::parse(run_cli("optimize " + in + " -o " + out + " --prefer-height 0.2", &status));
+  const nlohmann::json flight = nlohmann::json::parse(
+      run_cli("optimize " + in + " -o " + out + " --prefer-height 0.2", &status));
   ASSERT_EQ(status, 0);
   EXPECT_EQ(flight["goal"], "flight");
   EXPECT_EQ(flight["prefer_height"], 0.2);
   EXPECT_GT(flight["flights_simulated"].get<int>(), 2);
-  EXPECT_GE(flight["flight_after"]["climb_m"].get<double>(), flight["flight_before"]["climb_m"].get<double>());
+  EXPECT_GE(flight["flight_after"]["climb_m"].get<double>(),
+            flight["flight_before"]["climb_m"].get<double>());
   std::remove(out.c_str());
   for (const char* bad : {" --goal fastest", " --prefer-height 2", " --prefer-height x"}) {
     run_cli("optimize " + in + " -o " + out + bad, &status);

@@ -14,7 +14,9 @@ namespace bamboo::test {
 inline const std::string kFlightsDir = std::string(BAMBOO_DATA_DIR) + "/flights/";
 
 /// A file of data/flights/ by its path there (the plan's and flights' design resolver).
-inline std::string from_flights_dir(const std::string& path) { return read_text_file(kFlightsDir + path); }
+inline std::string from_flights_dir(const std::string& path) {
+  return read_text_file(kFlightsDir + path);
+}
 
 inline SyntheticPlan shipped_plan() {
   return read_synthetic_plan_json(from_flights_dir("synthetic-plan.json"), from_flights_dir);

@@ -30,7 +30,8 @@ inline Design rotor(int count, double span_m = 0.08, double chord_m = 0.02,
 
 /// An example design from data/designs/ by its file stem, e.g. "classic-two-blade".
 inline Design example(const std::string& stem) {
-  return read_design_json(read_text_file(std::string(BAMBOO_DATA_DIR) + "/designs/" + stem + ".bamboo.json"));
+  return read_design_json(
+      read_text_file(std::string(BAMBOO_DATA_DIR) + "/designs/" + stem + ".bamboo.json"));
 }
 
 }  // namespace bamboo::test

@@ -14,10 +14,18 @@ const kAxe = path.join(root, 'node_modules/axe-core/axe.min.js');
 async function scan(page) {
   await page.addScriptTag({ path: kAxe });
   return await page.evaluate(async () => {
-    const result = await window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21aa'] } });
+    const result = await window.axe.run(document, {
+      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21aa'] },
+    });
     const serious = result.violations
       .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-      .map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.slice(0, 5).map((n) => `${n.target.join(' ')}: ${n.failureSummary.split('\n')[1] ?? ''}`) }));
+      .map((v) => ({
+        id: v.id,
+        impact: v.impact,
+        nodes: v.nodes
+          .slice(0, 5)
+          .map((n) => `${n.target.join(' ')}: ${n.failureSummary.split('\n')[1] ?? ''}`),
+      }));
     return { serious, checked: result.passes.map((p) => p.id) };
   });
 }
@@ -26,7 +34,11 @@ describe('accessibility', () => {
   for (const locale of ['en-US', 'ja-JP']) {
     test(`no serious violations (${locale}), with a design, a chosen wing and the materials open`, async () => {
       // the scan is injected as an inline script, which the app's CSP (tested in csp.test.mjs) forbids
-      const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 }, locale, bypassCSP: true });
+      const context = await harness.browser.newContext({
+        viewport: { width: 1366, height: 768 },
+        locale,
+        bypassCSP: true,
+      });
       const page = await openApp(harness, { context });
       await page.selectOption('#examples', 'classic-two-blade.bamboo.json');
       await page.waitForFunction(() => window.__bambooApp.design.wings.length === 2);
@@ -59,7 +71,9 @@ describe('accessibility', () => {
     await page.waitForFunction(() => window.__bambooApp.design.wings.length > 0);
     // then the keyboard turns its first wing and Make copies it
     await page.focus('#editor');
-    await page.evaluate(() => window.__bambooApp.editor && document.querySelector('#wing-list button').focus());
+    await page.evaluate(
+      () => window.__bambooApp.editor && document.querySelector('#wing-list button').focus(),
+    );
     await page.keyboard.press('Enter');
     assert.equal(await page.evaluate(() => window.__bambooApp.selected), 0);
     await page.focus('#repeat-count');

@@ -4,7 +4,19 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, test } from 'node:test';
-import { appState, drawStroke, openApp, openExample, root, saveArtifact, toClient, useHarness, waitReady, waitSettled, wingStroke } from './harness.mjs';
+import {
+  appState,
+  drawStroke,
+  openApp,
+  openExample,
+  root,
+  saveArtifact,
+  toClient,
+  useHarness,
+  waitReady,
+  waitSettled,
+  wingStroke,
+} from './harness.mjs';
 
 const harness = useHarness();
 
@@ -12,7 +24,7 @@ describe('the design app', () => {
   test('loads with no console errors and starts with a bare stick', async () => {
     const page = await openApp(harness);
     await page.waitForFunction(() => window.__bambooApp.view3dReady === true);
-    await page.waitForTimeout(300);  // let the first frames of the graph and the 3D view run
+    await page.waitForTimeout(300); // let the first frames of the graph and the 3D view run
     await waitSettled(page);
     const state = await appState(page);
     assert.deepEqual(page.errors, []);
@@ -33,7 +45,10 @@ describe('the design app', () => {
     assert.equal(afterDraw.design.wings.length, 1);
     assert.equal(afterDraw.selected, 0, 'the new wing is chosen');
     const wing = afterDraw.design.wings[0];
-    assert.ok(Math.abs(wing.mounting_direction_deg - 30) < 3, `direction ${wing.mounting_direction_deg} near 30 degrees`);
+    assert.ok(
+      Math.abs(wing.mounting_direction_deg - 30) < 3,
+      `direction ${wing.mounting_direction_deg} near 30 degrees`,
+    );
     assert.ok(wing.outline_mm.length >= 4 && wing.outline_mm.length <= 60);
     assert.notEqual(afterDraw.flight.heightSum, before.flight.heightSum, 'the flight changed');
     assert.deepEqual(page.errors, []);
@@ -41,7 +56,10 @@ describe('the design app', () => {
   });
 
   test('a finger draws a wing, and two fingers pinch to zoom', async () => {
-    const context = await harness.browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+    const context = await harness.browser.newContext({
+      viewport: { width: 1024, height: 768 },
+      hasTouch: true,
+    });
     const page = await openApp(harness, { context });
     const cdp = await context.newCDPSession(page);
     const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
@@ -54,8 +72,15 @@ describe('the design app', () => {
 
     const zoom0 = await page.evaluate(() => window.__bambooApp.editor.zoom);
     const c = await toClient(page, [-60, 60]);
-    await touch('touchStart', [{ x: c.x - 20, y: c.y, id: 1 }, { x: c.x + 20, y: c.y, id: 2 }]);
-    for (let k = 1; k <= 10; k++) await touch('touchMove', [{ x: c.x - 20 - 4 * k, y: c.y, id: 1 }, { x: c.x + 20 + 4 * k, y: c.y, id: 2 }]);
+    await touch('touchStart', [
+      { x: c.x - 20, y: c.y, id: 1 },
+      { x: c.x + 20, y: c.y, id: 2 },
+    ]);
+    for (let k = 1; k <= 10; k++)
+      await touch('touchMove', [
+        { x: c.x - 20 - 4 * k, y: c.y, id: 1 },
+        { x: c.x + 20 + 4 * k, y: c.y, id: 2 },
+      ]);
     await touch('touchEnd', []);
     const zoom1 = await page.evaluate(() => window.__bambooApp.editor.zoom);
     assert.ok(zoom1 > 1.5 * zoom0, `pinch zoomed in (${zoom0} -> ${zoom1} px/mm)`);
@@ -66,7 +91,10 @@ describe('the design app', () => {
 
   test('a stroke far from the stick is refused in plain words', async () => {
     const page = await openApp(harness);
-    await drawStroke(page, wingStroke(0).map(([u, v]) => [u + 60, v + 60]));
+    await drawStroke(
+      page,
+      wingStroke(0).map(([u, v]) => [u + 60, v + 60]),
+    );
     const state = await appState(page);
     assert.equal(state.design.wings.length, 0);
     assert.equal(state.messageKind, 'problem');
@@ -81,7 +109,11 @@ describe('the design app', () => {
     const phi0 = start.design.wings[0].mounting_direction_deg;
     // grab wing 0 half-way out and swing it 40 degrees about the stick
     const reach = Math.max(...start.design.wings[0].outline_mm.map(([x]) => x)) * 0.6;
-    const at = (deg) => toClient(page, [reach * Math.cos(((phi0 + deg) * Math.PI) / 180), reach * Math.sin(((phi0 + deg) * Math.PI) / 180)]);
+    const at = (deg) =>
+      toClient(page, [
+        reach * Math.cos(((phi0 + deg) * Math.PI) / 180),
+        reach * Math.sin(((phi0 + deg) * Math.PI) / 180),
+      ]);
     const p0 = await at(0);
     await page.mouse.move(p0.x, p0.y);
     await page.mouse.down();
@@ -90,14 +122,19 @@ describe('the design app', () => {
       const p = await at(deg);
       await page.mouse.move(p.x, p.y);
       // the live worker's first (coarse) answer for this very design
-      seen.add(await page.evaluate(() => new Promise((resolve) => {
-        const poll = () => {
-          const { live, design } = window.__bambooApp;
-          if (live.shown?.design !== design) return requestAnimationFrame(poll);
-          return resolve(Array.from(live.shown.result.tilt_deg).reduce((a, b) => a + b, 0));
-        };
-        poll();
-      })));
+      seen.add(
+        await page.evaluate(
+          () =>
+            new Promise((resolve) => {
+              const poll = () => {
+                const { live, design } = window.__bambooApp;
+                if (live.shown?.design !== design) return requestAnimationFrame(poll);
+                return resolve(Array.from(live.shown.result.tilt_deg).reduce((a, b) => a + b, 0));
+              };
+              poll();
+            }),
+        ),
+      );
     }
     const during = await appState(page);
     await page.mouse.up();
@@ -147,7 +184,9 @@ describe('the design app', () => {
     assert.equal(undone.design.wings.length, 1);
     assert.equal(undone.selected, 0, 'the deleted wing is chosen again');
     // the panel and the editor follow the same selection
-    await page.waitForFunction(() => document.querySelector('#wing-list button')?.getAttribute('aria-pressed') === 'true');
+    await page.waitForFunction(
+      () => document.querySelector('#wing-list button')?.getAttribute('aria-pressed') === 'true',
+    );
     assert.equal(await page.isDisabled('#delete-wing'), false);
     await page.click('#redo');
     assert.equal((await appState(page)).selected, -1);
@@ -175,8 +214,10 @@ describe('the design app', () => {
     await page.fill('#repeat-count', '3');
     await page.click('#repeat-wing');
     let state = await appState(page);
-    assert.deepEqual(state.design.wings.map((w) => Math.round(w.mounting_direction_deg)),
-      [0, 120, 240].map((d) => Math.round((state.design.wings[0].mounting_direction_deg + d) % 360)));
+    assert.deepEqual(
+      state.design.wings.map((w) => Math.round(w.mounting_direction_deg)),
+      [0, 120, 240].map((d) => Math.round((state.design.wings[0].mounting_direction_deg + d) % 360)),
+    );
     await page.click('#duplicate-wing');
     assert.equal((await appState(page)).design.wings.length, 4);
     // typing a number commits it; the stick length slider shows mm
@@ -204,7 +245,9 @@ describe('the design app', () => {
 
   test('opening a malformed file shows an error and keeps the current design', async () => {
     const invalidDir = path.join(root, 'data/designs/invalid');
-    const files = fs.existsSync(invalidDir) ? fs.readdirSync(invalidDir).filter((f) => f.endsWith('.json')) : [];
+    const files = fs.existsSync(invalidDir)
+      ? fs.readdirSync(invalidDir).filter((f) => f.endsWith('.json'))
+      : [];
     assert.ok(files.length > 0, 'data/designs/invalid/ holds malformed designs');
     const page = await openApp(harness);
     await drawStroke(page, wingStroke(0));
@@ -217,7 +260,7 @@ describe('the design app', () => {
       assert.deepEqual(state.design, kept, `${file} left the design alone`);
       await page.evaluate(() => window.__bambooApp.messages.clear());
     }
-    assert.ok(await page.locator('[role=alert]').count() === 1);
+    assert.ok((await page.locator('[role=alert]').count()) === 1);
     await page.context().close();
   });
 
@@ -228,7 +271,9 @@ describe('the design app', () => {
       const data = new DataTransfer();
       data.items.add(new File([content], 'three-blade.bamboo.json', { type: 'application/json' }));
       for (const type of ['dragenter', 'dragover', 'drop']) {
-        document.body.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+        document.body.dispatchEvent(
+          new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }),
+        );
       }
     }, text);
     await page.waitForFunction(() => window.__bambooApp.design.wings.length === 3);
@@ -249,7 +294,11 @@ describe('the design app', () => {
     const design = JSON.parse(fs.readFileSync(path.join(root, 'data/designs', list[0].file), 'utf8'));
     design.from_the_future = { note: 'kept' };
     design.wings[0].paint = 'red';
-    await page.setInputFiles('#file-input', { name: 'future.bamboo.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(design)) });
+    await page.setInputFiles('#file-input', {
+      name: 'future.bamboo.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify(design)),
+    });
     await page.waitForFunction(() => window.__bambooApp.design.from_the_future);
     const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save-file')]);
     assert.match(download.suggestedFilename(), /\.bamboo\.json$/);
@@ -261,7 +310,11 @@ describe('the design app', () => {
   });
 
   test('screenshots at laptop and tablet sizes', async () => {
-    for (const [width, height] of [[1366, 768], [1024, 768], [768, 1024]]) {
+    for (const [width, height] of [
+      [1366, 768],
+      [1024, 768],
+      [768, 1024],
+    ]) {
       const page = await openApp(harness, { width, height });
       await openExample(page, 'four-blade.bamboo.json');
       await page.evaluate(() => window.__bambooApp.editor.fit());

@@ -15,9 +15,17 @@ const kPaper_mm = { a4: ['210mm', '297mm'], letter: ['215.9mm', '279.4mm'] };
 const harness = useHarness();
 
 async function appIn(locale, { width = 1366, height = 768 } = {}) {
-  const context = await harness.browser.newContext({ viewport: { width, height }, acceptDownloads: true, locale });
+  const context = await harness.browser.newContext({
+    viewport: { width, height },
+    acceptDownloads: true,
+    locale,
+  });
   // the print dialog is replaced so that a test never waits on it
-  await context.addInitScript(() => { window.print = () => { window.__printed = true; }; });
+  await context.addInitScript(() => {
+    window.print = () => {
+      window.__printed = true;
+    };
+  });
   return await openApp(harness, { context });
 }
 
@@ -36,13 +44,15 @@ async function print(page) {
   await openMenu(page);
   const [popup] = await Promise.all([page.waitForEvent('popup'), page.click('#export-print')]);
   await popup.waitForFunction(() => window.__printed === true);
-  const pages = await popup.evaluate(() => [...document.querySelectorAll('body > svg')].map((svg) => ({
-    width: svg.getAttribute('width'),
-    height: svg.getAttribute('height'),
-    number: svg.querySelector('.page-number')?.textContent,
-    font: svg.getAttribute('font-family'),
-    text: svg.textContent,
-  })));
+  const pages = await popup.evaluate(() =>
+    [...document.querySelectorAll('body > svg')].map((svg) => ({
+      width: svg.getAttribute('width'),
+      height: svg.getAttribute('height'),
+      number: svg.querySelector('.page-number')?.textContent,
+      font: svg.getAttribute('font-family'),
+      text: svg.textContent,
+    })),
+  );
   return { popup, pages };
 }
 
@@ -57,7 +67,10 @@ describe('build sheet', () => {
     await openExample(page, 'four-blade.bamboo.json', { flight: false });
     await openMenu(page);
     assert.equal(await checkedPaper(page), 'export-paper-letter', 'en-US prints on Letter');
-    await page.screenshot({ path: saveArtifact('build-sheet-menu-laptop.png'), clip: { x: 866, y: 0, width: 500, height: 400 } });
+    await page.screenshot({
+      path: saveArtifact('build-sheet-menu-laptop.png'),
+      clip: { x: 866, y: 0, width: 500, height: 400 },
+    });
     await page.keyboard.press('Escape');
 
     const letter = await print(page);
@@ -101,32 +114,56 @@ describe('build sheet', () => {
       assert.deepEqual([p.width, p.height], kPaper_mm.a4);
       assert.equal(p.number, `page ${i + 1} of ${pages.length}`);
     });
-    assert.equal(await popup.evaluate(() => document.querySelectorAll('.align-cross').length > 0), true, 'alignment crosses');
-    assert.match(await page.evaluate(() => window.__bambooApp.messages.text), new RegExp(`${pages.length} pages`));
+    assert.equal(
+      await popup.evaluate(() => document.querySelectorAll('.align-cross').length > 0),
+      true,
+      'alignment crosses',
+    );
+    assert.match(
+      await page.evaluate(() => window.__bambooApp.messages.text),
+      new RegExp(`${pages.length} pages`),
+    );
     await shootPages(popup, 'build-sheet-big-a4-laptop.png');
     // printed: one A4 sheet of paper per page (the PDF the print dialog would make)
     const pdf = (await popup.pdf({ preferCSSPageSize: true })).toString('latin1');
     assert.equal(pdf.match(/\/Type\s*\/Page\b/g).length, pages.length, 'one printed sheet per page');
-    const box = pdf.match(/\/MediaBox\s*\[\s*0 0 ([\d.]+) ([\d.]+)\s*\]/).slice(1).map(Number);
-    assert.deepEqual(box.map((pt) => Math.round(pt / 72 * 25.4)), [210, 297], 'A4 in millimetres');
+    const box = pdf
+      .match(/\/MediaBox\s*\[\s*0 0 ([\d.]+) ([\d.]+)\s*\]/)
+      .slice(1)
+      .map(Number);
+    assert.deepEqual(
+      box.map((pt) => Math.round((pt / 72) * 25.4)),
+      [210, 297],
+      'A4 in millimetres',
+    );
     await popup.close();
 
     await openMenu(page);
     const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-sheet')]);
     assert.equal(download.suggestedFilename(), 'big-two-blade-build-sheet.zip');
     const files = Object.keys(unzipSync(fs.readFileSync(await download.path())));
-    assert.deepEqual(files, pages.map((_, i) => `big-two-blade-build-sheet-${i + 1}-of-${pages.length}.svg`));
+    assert.deepEqual(
+      files,
+      pages.map((_, i) => `big-two-blade-build-sheet-${i + 1}-of-${pages.length}.svg`),
+    );
     assert.deepEqual(page.errors, []);
     await page.context().close();
   });
 
   test('on a tablet by touch the paper choice is a 44 px target', async () => {
-    const context = await harness.browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true, locale: 'en-US' });
+    const context = await harness.browser.newContext({
+      viewport: { width: 1024, height: 768 },
+      hasTouch: true,
+      locale: 'en-US',
+    });
     const page = await openApp(harness, { context });
     await page.tap('#export');
     await page.waitForSelector('#export-menu:not([hidden])');
     const menu = await page.locator('#export-menu').boundingBox();
-    assert.ok(menu.x >= 0 && menu.x + menu.width <= 1024, `the menu is on the screen (${menu.x}..${menu.x + menu.width})`);
+    assert.ok(
+      menu.x >= 0 && menu.x + menu.width <= 1024,
+      `the menu is on the screen (${menu.x}..${menu.x + menu.width})`,
+    );
     await page.tap('#export-paper-a4');
     assert.equal(await checkedPaper(page), 'export-paper-a4');
     for (const id of ['#export-paper-a4', '#export-paper-letter']) {

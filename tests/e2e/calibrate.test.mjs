@@ -7,11 +7,15 @@ import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
 import { appState, openApp, saveArtifact, startHarness, waitReady } from './harness.mjs';
 
-const kRun_ms = 60000;  // generous: a one-centre fit of the example takes a few seconds
+const kRun_ms = 60000; // generous: a one-centre fit of the example takes a few seconds
 
 let harness;
-before(async () => { harness = await startHarness(); });
-after(async () => { await harness?.close(); });
+before(async () => {
+  harness = await startHarness();
+});
+after(async () => {
+  await harness?.close();
+});
 
 async function loadExample(page) {
   await page.locator('#slot-calibrate').scrollIntoViewIfNeeded();
@@ -35,9 +39,13 @@ async function watchProgress(page) {
 }
 
 const flightDigest = async (page) => (await appState(page)).flight;
-const redrawn = (page, updates) => page.waitForFunction(
-  (n) => window.__bambooApp.live.updates > n && window.__bambooApp.live.last?.design === window.__bambooApp.design,
-  updates);
+const redrawn = (page, updates) =>
+  page.waitForFunction(
+    (n) =>
+      window.__bambooApp.live.updates > n &&
+      window.__bambooApp.live.last?.design === window.__bambooApp.design,
+    updates,
+  );
 
 describe('calibrate', () => {
   test('learn from the example flights, compare, switch the flight graph to it and back', async () => {
@@ -52,15 +60,27 @@ describe('calibrate', () => {
     await watchProgress(page);
     await page.click('#calibrate-start');
     await page.waitForSelector('#calibrate-status:not([hidden])', { timeout: 2000 });
-    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, { timeout: kRun_ms });
+    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, {
+      timeout: kRun_ms,
+    });
 
     const seen = await page.evaluate(() => window.__calibrateSeen);
-    assert.ok(seen.stages.some((s) => /part 1 of 1, \d+ tries, error/.test(s)), seen.stages.join(' | '));
-    assert.ok(seen.values.some((v) => v > 0), 'the bar moved');
+    assert.ok(
+      seen.stages.some((s) => /part 1 of 1, \d+ tries, error/.test(s)),
+      seen.stages.join(' | '),
+    );
+    assert.ok(
+      seen.values.some((v) => v > 0),
+      'the bar moved',
+    );
     assert.equal(await page.isHidden('#calibrate-status'), true, 'the bar goes away at the end');
-    const rows = await page.$$eval('#calibrate-summary tbody tr',
-      (trs) => trs.map((tr) => [...tr.cells].map((c) => [...c.childNodes].map((n) => n.textContent).join('|'))));
-    assert.deepEqual(rows.map((r) => r[0]), ['28 flights learned from', '8 flights kept back to check']);
+    const rows = await page.$$eval('#calibrate-summary tbody tr', (trs) =>
+      trs.map((tr) => [...tr.cells].map((c) => [...c.childNodes].map((n) => n.textContent).join('|'))),
+    );
+    assert.deepEqual(
+      rows.map((r) => r[0]),
+      ['28 flights learned from', '8 flights kept back to check'],
+    );
     for (const r of rows) for (const cell of r.slice(1)) assert.match(cell, /^\d+ cm\|\d+ rad\/s$/);
     assert.equal(await page.locator('#calibrate-flight option').count(), 36);
     const result = await page.evaluate(() => {
@@ -126,14 +146,19 @@ describe('calibrate', () => {
     await page.click('#calibrate-start');
     await page.waitForFunction(() => /tries/.test(document.getElementById('calibrate-stage').textContent));
     await page.click('#calibrate-cancel');
-    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, { timeout: kRun_ms });
+    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, {
+      timeout: kRun_ms,
+    });
     const result = await page.evaluate(() => {
       const r = window.__bambooApp.calibrate.state.result;
       return { cancelled: r.cancelled, centers: r.centers, aero: r.aero };
     });
     assert.equal(result.cancelled, true);
     assert.ok(result.centers >= 1 && result.centers < 4, `${result.centers} centres`);
-    assert.match(await page.evaluate(() => window.__bambooApp.messages.text), /Stopped early: kept the best air model so far/);
+    assert.match(
+      await page.evaluate(() => window.__bambooApp.messages.text),
+      /Stopped early: kept the best air model so far/,
+    );
     // the best-so-far model is a coefficients file the simulator takes
     await page.check('input[name=calibrate-model][value=learned]');
     await page.waitForFunction(() => window.__bambooApp.bamboo.aeroInfo().kind === 'rbf');
@@ -142,7 +167,8 @@ describe('calibrate', () => {
     // nothing in the panel is wider than the screen
     const overflow = await page.evaluate(() => {
       const slot = document.getElementById('slot-calibrate');
-      return [...slot.querySelectorAll('*')].filter((e) => e.getBoundingClientRect().right > window.innerWidth + 1)
+      return [...slot.querySelectorAll('*')]
+        .filter((e) => e.getBoundingClientRect().right > window.innerWidth + 1)
         .map((e) => e.id || e.tagName);
     });
     assert.deepEqual(overflow, []);

@@ -19,7 +19,12 @@ let base;
 let browser;
 before(async () => {
   await ensureQrcodeBundle();
-  server = await startClassServer({ dbFile: tempDbFile(), port: 0, host: '127.0.0.1', cuttingJob: createCuttingJob });
+  server = await startClassServer({
+    dbFile: tempDbFile(),
+    port: 0,
+    host: '127.0.0.1',
+    cuttingJob: createCuttingJob,
+  });
   base = `http://127.0.0.1:${server.port}/`;
   browser = await launchChromium();
 });
@@ -32,7 +37,9 @@ async function newPage(width = 1366, height = 768) {
   const context = await browser.newContext({ viewport: { width, height }, acceptDownloads: true });
   const page = await context.newPage();
   page.errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') page.errors.push(m.text());
+  });
   page.on('pageerror', (err) => page.errors.push(err.message));
   return page;
 }
@@ -47,7 +54,7 @@ test('a child joins, sends a design from the app, and updates it', async () => {
   await page.click('#class-join');
   await page.waitForSelector('.class-problem:not([hidden])');
   assert.match(await page.textContent('.class-problem'), /not this class's code/);
-  page.errors.length = 0;  // the refused join is logged as a 403
+  page.errors.length = 0; // the refused join is logged as a 403
   await page.fill('#class-code', server.classCode);
   await page.click('#class-join');
   await page.waitForSelector('#class-joined');
@@ -94,23 +101,39 @@ test('the teacher lists, ranks, hides and exports the class, and makes the cutti
   // 25 simulated clients join and send at once (one name is markup, shown as text)
   const names = Array.from({ length: kClass }, (_, i) => (i === 7 ? '<b>Bold</b> Kenta' : `Child ${i + 1}`));
   const tokens = await Promise.all(names.map((n) => join(base, n, server.classCode)));
-  const sent = await Promise.all(tokens.map((token, i) => call(base, 'POST', '/api/class/entries', { token, body: { design: childDesign(i) } })));
-  assert.deepEqual(sent.map((r) => r.status), Array(kClass).fill(201));
+  const sent = await Promise.all(
+    tokens.map((token, i) =>
+      call(base, 'POST', '/api/class/entries', { token, body: { design: childDesign(i) } }),
+    ),
+  );
+  assert.deepEqual(
+    sent.map((r) => r.status),
+    Array(kClass).fill(201),
+  );
 
-  const total = (await call(base, 'GET', '/api/teacher/entries', { teacher: server.teacherKey })).body.entries.length;
+  const total = (await call(base, 'GET', '/api/teacher/entries', { teacher: server.teacherKey })).body.entries
+    .length;
   const page = await newPage();
   // 25 cards with thumbnails, then the packing and the joints: each step may take longer than
   // Playwright's 30 s default on a busy 2-core machine (bounded at 2 minutes a step)
   page.setDefaultTimeout(120000);
   await page.goto(`${base}class/teacher.html#key=${server.teacherKey}`);
-  await page.waitForFunction((n) => document.querySelectorAll('#teacher-entries .gallery-card').length === n, total);
+  await page.waitForFunction(
+    (n) => document.querySelectorAll('#teacher-entries .gallery-card').length === n,
+    total,
+  );
   assert.equal(new URL(page.url()).hash, '', 'the key leaves the address bar');
   assert.equal(await page.locator('#teacher-entries b').count(), 0, 'a name is never markup');
-  assert.ok(await page.locator('.entry-name', { hasText: '<b>Bold</b> Kenta' }).count() === 1);
+  assert.ok((await page.locator('.entry-name', { hasText: '<b>Bold</b> Kenta' }).count()) === 1);
 
   // longest flight first, ranked
-  const times = await page.$$eval('#teacher-entries .entry-flight', (nodes) => nodes.map((n) => parseFloat(n.textContent)));
-  assert.deepEqual(times, [...times].sort((a, b) => b - a));
+  const times = await page.$$eval('#teacher-entries .entry-flight', (nodes) =>
+    nodes.map((n) => parseFloat(n.textContent)),
+  );
+  assert.deepEqual(
+    times,
+    [...times].sort((a, b) => b - a),
+  );
   assert.equal(await page.textContent('#teacher-entries .gallery-card:first-child .entry-rank'), '#1');
   await page.screenshot({ path: saveArtifact('class-teacher-laptop.png') });
 
@@ -148,29 +171,48 @@ test('the teacher lists, ranks, hides and exports the class, and makes the cutti
   const reportJson = JSON.parse(new TextDecoder().decode(zip['report.json']));
   assert.equal(laser.length, reportJson.sheet_count);
   // one build sheet per child; a child whose wings need more pages gets one file per page
-  const sheetOwners = new Set(names_in_zip.filter((n) => n.startsWith('build-sheets/'))
-    .map((n) => n.replace(/-page-\d+-of-\d+\.svg$|\.svg$/, '')));
+  const sheetOwners = new Set(
+    names_in_zip
+      .filter((n) => n.startsWith('build-sheets/'))
+      .map((n) => n.replace(/-page-\d+-of-\d+\.svg$|\.svg$/, '')),
+  );
   assert.equal(sheetOwners.size, kClass);
   assert.equal(names_in_zip.filter((n) => n.startsWith('joints/') && n.endsWith('.stl')).length, kClass);
   assert.deepEqual(reportJson.problems, []);
 
   // every wing once across the sheets, labelled with its child's name
   const svgs = laser.map((n) => new TextDecoder().decode(zip[n]));
-  const labels = svgs.flatMap((svg) => [...svg.matchAll(/<text data-piece="\d+"[^>]*>([^<]*)<\/text>/g)].map((m) => m[1]));
-  const wings = Array.from({ length: kClass }, (_, i) => childDesign(i).wings.length).reduce((a, b) => a + b, 0);
+  const labels = svgs.flatMap((svg) =>
+    [...svg.matchAll(/<text data-piece="\d+"[^>]*>([^<]*)<\/text>/g)].map((m) => m[1]),
+  );
+  const wings = Array.from({ length: kClass }, (_, i) => childDesign(i).wings.length).reduce(
+    (a, b) => a + b,
+    0,
+  );
   assert.equal(labels.length, wings);
   assert.equal(new Set(labels).size, wings);
-  assert.ok(labels.includes('&lt;b&gt;Bold&lt;/b&gt; Kenta · wing 1/2') || labels.some((l) => l.startsWith('&lt;b&gt;Bold')), 'names are escaped in the SVG');
+  assert.ok(
+    labels.includes('&lt;b&gt;Bold&lt;/b&gt; Kenta · wing 1/2') ||
+      labels.some((l) => l.startsWith('&lt;b&gt;Bold')),
+    'names are escaped in the SVG',
+  );
   fs.writeFileSync(saveArtifact('class-sheet-1.svg'), svgs[0]);
-  console.log(`# zip: ${names_in_zip.length} files, ${reportJson.sheet_count} sheets, material use ${(100 * reportJson.material_use).toFixed(1)} %, ${reportJson.time_ms} ms`);
+  console.log(
+    `# zip: ${names_in_zip.length} files, ${reportJson.sheet_count} sheets, material use ${(100 * reportJson.material_use).toFixed(1)} %, ${reportJson.time_ms} ms`,
+  );
 
   // one packed sheet, drawn at a readable size
   const sheetPage = await newPage(900, 1250);
-  await sheetPage.setContent(`<body style="margin:0;background:#fff"><img style="width:880px" src="data:image/svg+xml;base64,${Buffer.from(svgs[0]).toString('base64')}"></body>`);
+  await sheetPage.setContent(
+    `<body style="margin:0;background:#fff"><img style="width:880px" src="data:image/svg+xml;base64,${Buffer.from(svgs[0]).toString('base64')}"></body>`,
+  );
   await sheetPage.screenshot({ path: saveArtifact('class-sheet-1.png') });
   await sheetPage.context().close();
 
-  for (const [w, h, name] of [[390, 844, 'phone'], [1024, 768, 'tablet']]) {
+  for (const [w, h, name] of [
+    [390, 844, 'phone'],
+    [1024, 768, 'tablet'],
+  ]) {
     await page.setViewportSize({ width: w, height: h });
     await page.screenshot({ path: saveArtifact(`class-teacher-${name}.png`) });
   }

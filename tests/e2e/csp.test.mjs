@@ -6,23 +6,32 @@ import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
 import { openExample, useHarness, waitReady } from './harness.mjs';
 
-const kRun_ms = 60000;  // the joint export loads manifold-3d; a fit or an optimisation runs
+const kRun_ms = 60000; // the joint export loads manifold-3d; a fit or an optimisation runs
 
 const harness = useHarness();
 
 // a context whose every page (popups too) records policy violations from the first script on
 async function watchedContext() {
-  const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  const context = await harness.browser.newContext({
+    viewport: { width: 1366, height: 768 },
+    acceptDownloads: true,
+  });
   await context.addInitScript(() => {
-    window.print = () => {};  // the build sheet's print dialog would wait for a person
+    window.print = () => {}; // the build sheet's print dialog would wait for a person
     window.__cspViolations = [];
     document.addEventListener('securitypolicyviolation', (e) => {
-      window.__cspViolations.push(`${e.violatedDirective} blocked ${e.blockedURI || 'inline'} (${e.sourceFile}:${e.lineNumber})`);
+      window.__cspViolations.push(
+        `${e.violatedDirective} blocked ${e.blockedURI || 'inline'} (${e.sourceFile}:${e.lineNumber})`,
+      );
     });
   });
   const logged = [];
-  context.on('console', (m) => { if (/Content.Security.Policy|Refused to/i.test(m.text())) logged.push(m.text()); });
-  context.on('weberror', (e) => { if (/EvalError|Content.Security/i.test(String(e.error()))) logged.push(String(e.error())); });
+  context.on('console', (m) => {
+    if (/Content.Security.Policy|Refused to/i.test(m.text())) logged.push(m.text());
+  });
+  context.on('weberror', (e) => {
+    if (/EvalError|Content.Security/i.test(String(e.error()))) logged.push(String(e.error()));
+  });
   return { context, logged };
 }
 
@@ -40,18 +49,29 @@ describe('content security policy', () => {
       // Optimize: a run to the end
       await page.click('#optimize');
       // the result line beside the button, or a message saying why not
-      await page.waitForFunction(() => !window.__bambooApp.optimize.running() &&
-        (!document.getElementById('optimize-result').hidden || /did not work|cancelled/.test(window.__bambooApp.messages.text)),
-      null, { timeout: kRun_ms });
+      await page.waitForFunction(
+        () =>
+          !window.__bambooApp.optimize.running() &&
+          (!document.getElementById('optimize-result').hidden ||
+            /did not work|cancelled/.test(window.__bambooApp.messages.text)),
+        null,
+        { timeout: kRun_ms },
+      );
 
       // Calibrate: the example flights and a fit, cancelled once it has tried something
       await page.locator('#slot-calibrate').scrollIntoViewIfNeeded();
       await page.click('#calibrate-example');
       await page.waitForFunction(() => window.__bambooApp.calibrate.state.loaded !== null);
       await page.click('#calibrate-start');
-      await page.waitForFunction(() => /tries/.test(document.getElementById('calibrate-stage').textContent), null, { timeout: kRun_ms });
+      await page.waitForFunction(
+        () => /tries/.test(document.getElementById('calibrate-stage').textContent),
+        null,
+        { timeout: kRun_ms },
+      );
       await page.click('#calibrate-cancel');
-      await page.waitForFunction(() => window.__bambooApp.calibrate.state.running === false, null, { timeout: kRun_ms });
+      await page.waitForFunction(() => window.__bambooApp.calibrate.state.running === false, null, {
+        timeout: kRun_ms,
+      });
 
       // every export, and the build sheet printed in its own window
       for (const item of ['#export-wings', '#export-sheet', '#export-joint']) {
@@ -76,7 +96,9 @@ describe('content security policy', () => {
     const page = await context.newPage();
     try {
       await page.goto(new URL('viz-demo.html', harness.url).href);
-      await page.waitForFunction(() => document.getElementById('design').options.length > 0, null, { timeout: kRun_ms });
+      await page.waitForFunction(() => document.getElementById('design').options.length > 0, null, {
+        timeout: kRun_ms,
+      });
       await page.click('#both');
       await page.click('#animate');
       await page.waitForTimeout(300);

@@ -2,20 +2,33 @@
 import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
 import {
-  appState, drawStroke, openApp, openExample, reveal, saveArtifact, useHarness, waitReady, wingStroke,
+  appState,
+  drawStroke,
+  openApp,
+  openExample,
+  reveal,
+  saveArtifact,
+  useHarness,
+  waitReady,
+  wingStroke,
 } from './harness.mjs';
 
 const harness = useHarness();
 
 const flushed = (page) => page.evaluate(() => window.__bambooApp.myDesigns.flushed());
-const listed = (page) => page.evaluate(async () => (await window.__bambooApp.myDesigns.list())
-  .map(({ id, name, flight }) => ({ id, name, flight })));
+const listed = (page) =>
+  page.evaluate(async () =>
+    (await window.__bambooApp.myDesigns.list()).map(({ id, name, flight }) => ({ id, name, flight })),
+  );
 const rows = (page) => page.locator('#my-designs-dialog .design-row');
 
 // a fresh context whose localStorage slot `key` (the old autosave by default) holds `text`
 // before the app first runs
 async function openWithOldAutosave(text, key = 'bamboo-copter.autosave.v1') {
-  const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  const context = await harness.browser.newContext({
+    viewport: { width: 1366, height: 768 },
+    acceptDownloads: true,
+  });
   const page = await context.newPage();
   page.errors = [];
   page.on('pageerror', (err) => page.errors.push(err.message));
@@ -52,17 +65,26 @@ describe('My designs', () => {
     const drawnRow = rows(page).filter({ hasNotText: 'You are editing this one' });
     page.once('dialog', (d) => d.accept('Kite <b>one</b>'));
     await drawnRow.locator('.design-rename').click();
-    await page.waitForFunction(() => document.querySelector('#my-designs-dialog .design-name')?.textContent
-      && [...document.querySelectorAll('#my-designs-dialog .design-name')].some((n) => n.textContent === 'Kite <b>one</b>'));
+    await page.waitForFunction(
+      () =>
+        document.querySelector('#my-designs-dialog .design-name')?.textContent &&
+        [...document.querySelectorAll('#my-designs-dialog .design-name')].some(
+          (n) => n.textContent === 'Kite <b>one</b>',
+        ),
+    );
     assert.equal(await page.locator('#my-designs-dialog b').count(), 0, 'a name is text, never HTML');
     await page.screenshot({ path: saveArtifact('my-designs-laptop.png') });
 
     // delete it, then undo
     await rows(page).filter({ hasText: 'Kite' }).locator('.design-delete').click();
-    await page.waitForFunction(() => document.querySelectorAll('#my-designs-dialog .design-row').length === 1);
+    await page.waitForFunction(
+      () => document.querySelectorAll('#my-designs-dialog .design-row').length === 1,
+    );
     assert.match(await page.textContent('#my-designs-dialog .dialog-status'), /was deleted/);
     await page.click('#my-designs-undo');
-    await page.waitForFunction(() => document.querySelectorAll('#my-designs-dialog .design-row').length === 2);
+    await page.waitForFunction(
+      () => document.querySelectorAll('#my-designs-dialog .design-row').length === 2,
+    );
 
     // open it again: the drawn wing comes back, with the new name
     await rows(page).filter({ hasText: 'Kite' }).locator('.design-open').click();
@@ -95,15 +117,20 @@ describe('My designs', () => {
   });
 
   test('an old localStorage autosave is moved in, not lost', async () => {
-    const old = JSON.parse(await (await fetch(new URL('data/designs/four-blade.bamboo.json', harness.url))).text());
+    const old = JSON.parse(
+      await (await fetch(new URL('data/designs/four-blade.bamboo.json', harness.url))).text(),
+    );
     const page = await openWithOldAutosave(JSON.stringify(old));
     const state = await appState(page);
     assert.deepEqual(state.design.wings, old.wings);
     const list = await listed(page);
     assert.equal(list.length, 1);
     assert.equal(list[0].name, old.name);
-    assert.equal(await page.evaluate(() => localStorage.getItem('bamboo-copter.autosave.v1')), null,
-      'the old slot is emptied once the move is written');
+    assert.equal(
+      await page.evaluate(() => localStorage.getItem('bamboo-copter.autosave.v1')),
+      null,
+      'the old slot is emptied once the move is written',
+    );
     await page.context().close();
   });
 
@@ -114,7 +141,10 @@ describe('My designs', () => {
     assert.equal(state.messageKind, 'problem');
     assert.match(state.message, /could not be opened.*It is kept/);
     const copies = await page.evaluate(() => window.__bambooApp.myDesigns.brokenCopies());
-    assert.deepEqual(copies.map((c) => c.text), [broken]);
+    assert.deepEqual(
+      copies.map((c) => c.text),
+      [broken],
+    );
     await page.context().close();
   });
 
@@ -124,7 +154,8 @@ describe('My designs', () => {
       const { openDesignStore, kMaxBrokenCopies } = await import('./app/io/design-store.mjs');
       const store = await openDesignStore();
       const dropped = [];
-      for (let i = 0; i < kMaxBrokenCopies + 2; i++) dropped.push(await store.setAside(`broken ${i}`, 'test'));
+      for (let i = 0; i < kMaxBrokenCopies + 2; i++)
+        dropped.push(await store.setAside(`broken ${i}`, 'test'));
       const kept = (await store.brokenCopies()).map((c) => c.text);
       store.close();
       return { dropped, kept, bound: kMaxBrokenCopies };
@@ -135,7 +166,10 @@ describe('My designs', () => {
   });
 
   test('a learned air model that cannot be read is reported and kept, not deleted', async () => {
-    const page = await openWithOldAutosave('{"format":"bamboo-copter-aero","version":1,"tables":[', 'bamboo-copter.learned-aero.v1');
+    const page = await openWithOldAutosave(
+      '{"format":"bamboo-copter-aero","version":1,"tables":[',
+      'bamboo-copter.learned-aero.v1',
+    );
     const state = await appState(page);
     assert.equal(state.messageKind, 'problem');
     assert.match(state.message, /learned air model .* could not be read/);
@@ -148,7 +182,9 @@ describe('My designs', () => {
   test('a failed save says so at once and offers Save file', async () => {
     const page = await openApp(harness);
     await page.evaluate(() => {
-      IDBObjectStore.prototype.put = function put() { throw new DOMException('The disk is full', 'QuotaExceededError'); };
+      IDBObjectStore.prototype.put = function put() {
+        throw new DOMException('The disk is full', 'QuotaExceededError');
+      };
     });
     await drawStroke(page, wingStroke(90));
     await flushed(page);
@@ -183,9 +219,14 @@ describe('Share link', () => {
     await receiver.waitForFunction(() => window.__bambooApp.messages.text.startsWith('Opened a copy'));
     assert.deepEqual((await appState(receiver)).design, shared);
     assert.equal(new URL(receiver.url()).hash, '', 'the link is taken out of the address once opened');
-    const designs = await receiver.evaluate(async () => (await window.__bambooApp.myDesigns.list()).map((e) => e.design));
+    const designs = await receiver.evaluate(async () =>
+      (await window.__bambooApp.myDesigns.list()).map((e) => e.design),
+    );
     assert.equal(designs.length, 2);
-    assert.ok(designs.some((d) => JSON.stringify(d.wings) === JSON.stringify(own.wings)), 'the receiver keeps their design');
+    assert.ok(
+      designs.some((d) => JSON.stringify(d.wings) === JSON.stringify(own.wings)),
+      'the receiver keeps their design',
+    );
     await sender.context().close();
     await receiver.context().close();
   });

@@ -8,8 +8,8 @@ import path from 'node:path';
 import { describe, test } from 'node:test';
 import { appState, openApp, openExample, root, saveArtifact, useHarness } from './harness.mjs';
 
-const kMinTriangles = 100;     // a hub with a bore and two slots has far more
-const kJoint_ms = 30000;       // manifold-3d loads on the first joint export
+const kMinTriangles = 100; // a hub with a bore and two slots has far more
+const kJoint_ms = 30000; // manifold-3d loads on the first joint export
 
 const harness = useHarness();
 
@@ -56,7 +56,10 @@ describe('export', () => {
 
     await page.click('#export');
     assert.equal(await page.getAttribute('#export', 'aria-expanded'), 'true');
-    await page.screenshot({ path: saveArtifact('export-menu.png'), clip: { x: 0, y: 0, width: 1366, height: 260 } });
+    await page.screenshot({
+      path: saveArtifact('export-menu.png'),
+      clip: { x: 0, y: 0, width: 1366, height: 260 },
+    });
     await page.keyboard.press('Escape');
     assert.equal(await page.isHidden('#export-menu'), true, 'Escape closes the menu');
 
@@ -87,13 +90,21 @@ describe('export', () => {
     await page.keyboard.press('ArrowDown');
     assert.equal(await page.evaluate(() => document.activeElement.id), 'export-wings');
     await page.keyboard.press('End');
-    assert.equal(await page.evaluate(() => document.activeElement.id), 'export-paper-letter', 'the paper choice ends the menu');
+    assert.equal(
+      await page.evaluate(() => document.activeElement.id),
+      'export-paper-letter',
+      'the paper choice ends the menu',
+    );
     await page.keyboard.press('ArrowUp');
     await page.keyboard.press('ArrowUp');
     assert.equal(await page.evaluate(() => document.activeElement.id), 'export-print');
 
     // the new window's print dialog is replaced so that the test never waits on it
-    await page.context().addInitScript(() => { window.print = () => { window.__printed = true; }; });
+    await page.context().addInitScript(() => {
+      window.print = () => {
+        window.__printed = true;
+      };
+    });
     const [popup] = await Promise.all([page.waitForEvent('popup'), page.keyboard.press('Enter')]);
     await popup.waitForFunction(() => document.querySelector('svg') !== null);
     const size = await popup.evaluate(() => document.querySelector('svg').getAttribute('width'));
@@ -110,7 +121,9 @@ describe('export', () => {
     const kept = (await appState(page)).design;
 
     let downloaded = false;
-    page.on('download', () => { downloaded = true; });
+    page.on('download', () => {
+      downloaded = true;
+    });
     await page.click('#export');
     await page.click('#export-joint');
     await page.waitForFunction(() => window.__bambooApp.messages.kind === 'problem');

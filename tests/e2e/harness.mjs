@@ -11,8 +11,15 @@ import { ensureQrcodeBundle } from '../../scripts/vendor-qrcode.mjs';
 export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const artifactsDir = path.join(root, 'tests/e2e/artifacts');
 
-const kChromiumArgs = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const kChromiumArgs = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
 
 /// Debian's Chromium, headless.
 export async function launchChromium() {
@@ -42,18 +49,25 @@ export async function startHarness() {
 /// object is filled in by the before hook, so use it inside tests only.
 export function useHarness() {
   const harness = {};
-  before(async () => { Object.assign(harness, await startHarness()); });
-  after(async () => { await harness.close?.(); });
+  before(async () => {
+    Object.assign(harness, await startHarness());
+  });
+  after(async () => {
+    await harness.close?.();
+  });
   return harness;
 }
 
 /// Opens the app in a fresh context (its own localStorage) and waits until it is ready.
 /// `page.errors` collects console errors and uncaught exceptions.
 export async function openApp(harness, { width = 1366, height = 768, context = null } = {}) {
-  const ctx = context ?? await harness.browser.newContext({ viewport: { width, height }, acceptDownloads: true });
+  const ctx =
+    context ?? (await harness.browser.newContext({ viewport: { width, height }, acceptDownloads: true }));
   const page = await ctx.newPage();
   page.errors = [];
-  page.on('console', (message) => { if (message.type() === 'error') page.errors.push(message.text()); });
+  page.on('console', (message) => {
+    if (message.type() === 'error') page.errors.push(message.text());
+  });
   page.on('pageerror', (err) => page.errors.push(err.message));
   await page.goto(harness.url);
   await waitReady(page);
@@ -88,10 +102,15 @@ export async function openExample(page, file, { flight = true } = {}) {
   await reveal(page, '#examples');
   // the design before, so that the wait is for this example (an earlier "Opened" message
   // may still be on screen)
-  await page.evaluate(() => { window.__openExampleBefore = window.__bambooApp.design; });
+  await page.evaluate(() => {
+    window.__openExampleBefore = window.__bambooApp.design;
+  });
   await page.selectOption('#examples', file);
-  await page.waitForFunction(() => window.__bambooApp.design !== window.__openExampleBefore
-    && window.__bambooApp.messages.text.startsWith('Opened'));
+  await page.waitForFunction(
+    () =>
+      window.__bambooApp.design !== window.__openExampleBefore &&
+      window.__bambooApp.messages.text.startsWith('Opened'),
+  );
   if (flight) {
     await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design);
   }
@@ -139,8 +158,10 @@ export function wingStroke(deg = 0, reach_mm = 80, halfWidth_mm = 14) {
   const c = Math.cos((deg * Math.PI) / 180);
   const s = Math.sin((deg * Math.PI) / 180);
   const local = [];
-  for (let i = 0; i <= 12; i++) local.push([4 + ((reach_mm - 4) * i) / 12, -halfWidth_mm * Math.sin((Math.PI / 2) * (i / 12)) - 2]);
-  for (let i = 0; i <= 12; i++) local.push([reach_mm - ((reach_mm - 4) * i) / 12, halfWidth_mm * Math.cos((Math.PI / 2) * (i / 12)) + 2]);
+  for (let i = 0; i <= 12; i++)
+    local.push([4 + ((reach_mm - 4) * i) / 12, -halfWidth_mm * Math.sin((Math.PI / 2) * (i / 12)) - 2]);
+  for (let i = 0; i <= 12; i++)
+    local.push([reach_mm - ((reach_mm - 4) * i) / 12, halfWidth_mm * Math.cos((Math.PI / 2) * (i / 12)) + 2]);
   for (const [x, y] of local) points.push([x * c - y * s, x * s + y * c]);
   return points;
 }

@@ -11,17 +11,27 @@ export async function stringsOutsideCatalogue(page) {
     const lang = i18n.language();
     const escape = (s) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
     const squash = (s) => s.replace(/\s+/g, ' ').trim();
-    const patterns = i18n.catalogueTexts(lang)
+    const patterns = i18n
+      .catalogueTexts(lang)
       .map((text) => squash(text))
-      .filter((text) => text.replace(/\{\w+\}/g, '').trim() !== '')  // a bare "{a}{b}" says nothing
-      .map((text) => new RegExp(`^${text.split(/\{\w+\}/).map(escape).join('.+?')}$`, 's'));
+      .filter((text) => text.replace(/\{\w+\}/g, '').trim() !== '') // a bare "{a}{b}" says nothing
+      .map(
+        (text) =>
+          new RegExp(
+            `^${text
+              .split(/\{\w+\}/)
+              .map(escape)
+              .join('.+?')}$`,
+            's',
+          ),
+      );
     const exempt = new Set(i18n.kLanguages.map(({ name }) => name));
     const known = (s) => !/\p{L}/u.test(s) || exempt.has(s) || patterns.some((re) => re.test(s));
 
     const seen = new Set();
     const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
     for (let node = walker.nextNode(); node; node = walker.nextNode()) {
-      if (node.parentElement.closest('script, style, code')) continue;  // code: a Details line
+      if (node.parentElement.closest('script, style, code')) continue; // code: a Details line
       seen.add(squash(node.textContent));
     }
     for (const element of document.querySelectorAll('*')) {

@@ -13,8 +13,11 @@ const harness = useHarness();
 // Export menu, the example flights in Calibrate, a problem message with its details line
 async function showEverything(page, file) {
   await page.selectOption('#examples', file);
-  await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design &&
-    window.__bambooApp.design.wings.length > 0);
+  await page.waitForFunction(
+    () =>
+      window.__bambooApp.live.last?.design === window.__bambooApp.design &&
+      window.__bambooApp.design.wings.length > 0,
+  );
   await page.click('#wing-list button');
   await page.click('.materials summary');
   await page.click('#calibrate-example');
@@ -45,9 +48,16 @@ describe('languages', () => {
     await assertAllFromCatalogue(page, 'ja');
 
     // a problem: plain words first, the core's own words on the Details line
-    await page.setInputFiles('#file-input', { name: 'broken.bamboo.json', mimeType: 'application/json', buffer: Buffer.from('{"wings": [') });
+    await page.setInputFiles('#file-input', {
+      name: 'broken.bamboo.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from('{"wings": ['),
+    });
     await page.waitForFunction(() => window.__bambooApp.messages.kind === 'problem');
-    const message = await page.evaluate(() => ({ text: window.__bambooApp.messages.text, details: window.__bambooApp.messages.details }));
+    const message = await page.evaluate(() => ({
+      text: window.__bambooApp.messages.text,
+      details: window.__bambooApp.messages.details,
+    }));
     assert.match(message.text, /broken\.bamboo\.json」を ひらけませんでした/);
     assert.ok(message.details.length > 0, 'the precise reason is kept');
     assert.doesNotMatch(message.text, /parse|expected|line \d|column/i, 'no parser words up front');
@@ -64,7 +74,11 @@ describe('languages', () => {
   });
 
   test('a Japanese browser starts in Japanese, with Japanese numbers and a usable file name', async () => {
-    const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 }, locale: 'ja-JP', acceptDownloads: true });
+    const context = await harness.browser.newContext({
+      viewport: { width: 1366, height: 768 },
+      locale: 'ja-JP',
+      acceptDownloads: true,
+    });
     const page = await openApp(harness, { context });
     assert.equal(await page.evaluate(() => document.documentElement.lang), 'ja');
     assert.equal(await page.title(), '竹とんぼデザイナー');
@@ -81,7 +95,9 @@ describe('languages', () => {
     assert.equal(download.suggestedFilename(), '竹とんぼ.bamboo.json');
 
     // the check itself sees a string that did not come from the catalogue
-    await page.evaluate(() => document.body.append(Object.assign(document.createElement('p'), { textContent: 'Not translated' })));
+    await page.evaluate(() =>
+      document.body.append(Object.assign(document.createElement('p'), { textContent: 'Not translated' })),
+    );
     assert.deepEqual((await stringsOutsideCatalogue(page)).foreign, ['Not translated']);
     assert.deepEqual(page.errors, []);
     await context.close();

@@ -16,28 +16,39 @@ const kLayouts = {
 };
 
 async function open(layout, lang) {
-  const context = await harness.browser.newContext({ ...kLayouts[layout], locale: lang === 'ja' ? 'ja-JP' : 'en-US' });
+  const context = await harness.browser.newContext({
+    ...kLayouts[layout],
+    locale: lang === 'ja' ? 'ja-JP' : 'en-US',
+  });
   const page = await openApp(harness, { context });
   if (layout === 'phone') await page.tap('#toolbar-menu');
   await page.selectOption('#examples', 'three-blade.bamboo.json');
-  await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design &&
-    window.__bambooApp.design.wings.length === 3);
+  await page.waitForFunction(
+    () =>
+      window.__bambooApp.live.last?.design === window.__bambooApp.design &&
+      window.__bambooApp.design.wings.length === 3,
+  );
   // on a phone the chosen example folds the menu away, so the copter is on screen
-  if (layout === 'phone') assert.equal(await page.isVisible('#examples'), false, 'the menu folds after a pick');
+  if (layout === 'phone')
+    assert.equal(await page.isVisible('#examples'), false, 'the menu folds after a pick');
   await page.evaluate(() => window.__bambooApp.messages.clear());
   return page;
 }
 
 // visible controls smaller than `min_px` in either direction: [{ id, width, height }]
-const smallTargets = (page, min_px) => page.evaluate((min) => {
-  const out = [];
-  for (const node of document.querySelectorAll('button, select, input:not([type=hidden]):not([type=file]), summary')) {
-    const r = node.getBoundingClientRect();
-    if (!r.width || !r.height || node.closest('[hidden], dialog:not([open])')) continue;
-    if (r.height < min - 0.5 || r.width < min - 0.5) out.push({ id: node.id || node.textContent.trim().slice(0, 20), width: r.width, height: r.height });
-  }
-  return out;
-}, min_px);
+const smallTargets = (page, min_px) =>
+  page.evaluate((min) => {
+    const out = [];
+    for (const node of document.querySelectorAll(
+      'button, select, input:not([type=hidden]):not([type=file]), summary',
+    )) {
+      const r = node.getBoundingClientRect();
+      if (!r.width || !r.height || node.closest('[hidden], dialog:not([open])')) continue;
+      if (r.height < min - 0.5 || r.width < min - 0.5)
+        out.push({ id: node.id || node.textContent.trim().slice(0, 20), width: r.width, height: r.height });
+    }
+    return out;
+  }, min_px);
 
 describe('layouts', () => {
   for (const lang of ['en', 'ja']) {
@@ -45,14 +56,21 @@ describe('layouts', () => {
       const page = await open('phone', lang);
       const graph = await page.locator('#graph').boundingBox();
       assert.ok(graph.width >= 300, `graph ${graph.width} px wide`);
-      assert.equal(await page.evaluate(() => document.documentElement.scrollWidth), 390, 'no sideways scrolling');
+      assert.equal(
+        await page.evaluate(() => document.documentElement.scrollWidth),
+        390,
+        'no sideways scrolling',
+      );
       assert.equal(await page.isVisible('#save-file'), false, 'the file buttons wait in the Menu');
       await page.tap('#toolbar-menu');
       const save = await page.locator('#save-file').boundingBox();
       assert.ok(save.x >= 0 && save.x + save.width <= 390, 'Save file fits');
       await page.tap('#export');
       const menu = await page.locator('#export-menu').boundingBox();
-      assert.ok(menu.x >= 0 && menu.x + menu.width <= 390, `the Export menu fits (${menu.x}..${menu.x + menu.width})`);
+      assert.ok(
+        menu.x >= 0 && menu.x + menu.width <= 390,
+        `the Export menu fits (${menu.x}..${menu.x + menu.width})`,
+      );
       await page.screenshot({ path: saveArtifact(`layout-phone-menu-${lang}.png`) });
       await page.tap('#toolbar-menu');
       await page.screenshot({ path: saveArtifact(`layout-phone-${lang}.png`), fullPage: true });
@@ -65,7 +83,10 @@ describe('layouts', () => {
       await page.tap('#wing-list button');
       assert.deepEqual(await smallTargets(page, 44), []);
       const graph = await page.locator('#graph').boundingBox();
-      assert.ok(graph.height >= 140 && graph.width >= 300, `the graph keeps its room (${graph.width}x${graph.height})`);
+      assert.ok(
+        graph.height >= 140 && graph.width >= 300,
+        `the graph keeps its room (${graph.width}x${graph.height})`,
+      );
       const slider = await page.locator('#wing-controls input[type=range]').first().boundingBox();
       assert.ok(slider.width >= 120, `slider ${slider.width} px`);
       await page.screenshot({ path: saveArtifact(`layout-tablet-${lang}.png`) });
@@ -104,13 +125,24 @@ describe('layouts', () => {
     const cx = box.x + box.width / 2;
     const cy = box.y + box.height / 2;
     const cdp = await page.context().newCDPSession(page);
-    const touch = (type, d) => cdp.send('Input.dispatchTouchEvent', {
-      type, touchPoints: type === 'touchEnd' ? [] : [{ x: cx - d, y: cy, id: 1 }, { x: cx + d, y: cy, id: 2 }],
-    });
+    const touch = (type, d) =>
+      cdp.send('Input.dispatchTouchEvent', {
+        type,
+        touchPoints:
+          type === 'touchEnd'
+            ? []
+            : [
+                { x: cx - d, y: cy, id: 1 },
+                { x: cx + d, y: cy, id: 2 },
+              ],
+      });
     await touch('touchStart', 30);
     for (let d = 40; d <= 120; d += 10) await touch('touchMove', d);
     await touch('touchEnd', 0);
-    assert.ok(await page.evaluate(() => window.__bambooApp.editor.zoom) > zoom0 * 1.5, 'the top view zoomed in');
+    assert.ok(
+      (await page.evaluate(() => window.__bambooApp.editor.zoom)) > zoom0 * 1.5,
+      'the top view zoomed in',
+    );
     assert.equal(await page.evaluate(() => window.visualViewport.scale), 1, 'the page did not zoom');
     await page.context().close();
   });

@@ -25,9 +25,15 @@ describe('live flight', () => {
       const { live, bamboo, design } = window.__bambooApp;
       const full = bamboo.simulate(design);
       const shown = live.shown.result;
-      const same = ['t', 'height_m', 'spin_rad_s', 'tilt_deg', 'position_m']
-        .every((key) => shown[key].length === full[key].length && shown[key].every((x, i) => x === full[key][i]));
-      return { same, quality: live.shown.quality, isCurrent: live.shown.design === design, trace: live.trace };
+      const same = ['t', 'height_m', 'spin_rad_s', 'tilt_deg', 'position_m'].every(
+        (key) => shown[key].length === full[key].length && shown[key].every((x, i) => x === full[key][i]),
+      );
+      return {
+        same,
+        quality: live.shown.quality,
+        isCurrent: live.shown.design === design,
+        trace: live.trace,
+      };
     });
     assert.equal(check.quality, 'full');
     assert.ok(check.isCurrent, 'the graph shows the design on screen');
@@ -39,8 +45,10 @@ describe('live flight', () => {
     assert.ok(edits.length >= 40, `every frame of the drag was an edit (${edits.length})`);
     // shown answers only ever move forward
     for (let i = 1; i < shows.length; i++) {
-      assert.ok(before(rank(shows[i - 1]), rank(shows[i])),
-        `show ${i}: ${JSON.stringify(shows[i])} came after ${JSON.stringify(shows[i - 1])}`);
+      assert.ok(
+        before(rank(shows[i - 1]), rank(shows[i])),
+        `show ${i}: ${JSON.stringify(shows[i])} came after ${JSON.stringify(shows[i - 1])}`,
+      );
     }
     // every request sent was answered (shown, or too late to show); every dropped one had a newer edit
     const key = (e) => `${e.seq}:${e.quality}`;
@@ -62,10 +70,11 @@ describe('live flight', () => {
     await openExample(page, 'classic-two-blade.bamboo.json');
     await page.waitForFunction(() => window.__bambooApp.view3dReady === true);
     await waitSettled(page);
-    const count = () => page.evaluate(() => ({
-      graph: window.__bambooApp.live.graphRenders(),
-      wings3d: window.__bambooApp.view3d.stats.wingGeometries,
-    }));
+    const count = () =>
+      page.evaluate(() => ({
+        graph: window.__bambooApp.live.graphRenders(),
+        wings3d: window.__bambooApp.view3d.stats.wingGeometries,
+      }));
     const start = await count();
     // the same design again, and a new selection: the graph has nothing new to draw
     await page.evaluate(() => {
@@ -124,7 +133,11 @@ describe('live flight', () => {
       const valid = { ...result, model_valid_until_s: result.flight_time_s, model_limit: 'none' };
       graph.draw([{ label: 'This design', result: valid }]);
       const whole = blueRight();
-      const rough = { ...result, model_valid_until_s: result.flight_time_s * 0.4, model_limit: 'spin decayed' };
+      const rough = {
+        ...result,
+        model_valid_until_s: result.flight_time_s * 0.4,
+        model_limit: 'spin decayed',
+      };
       graph.draw([{ label: 'This design', result: rough }]);
       const faded = blueRight();
       graph.draw([{ label: 'This design', result: { ...valid, model_valid_until_s: undefined } }]);
@@ -133,14 +146,19 @@ describe('live flight', () => {
       return { whole, faded, absent };
     });
     assert.ok(pixels.whole > 200, `the height line is drawn (${pixels.whole} strong blue pixels)`);
-    assert.ok(pixels.faded < pixels.whole / 3, `the rough stretch is faded (${pixels.faded} of ${pixels.whole})`);
+    assert.ok(
+      pixels.faded < pixels.whole / 3,
+      `the rough stretch is faded (${pixels.faded} of ${pixels.whole})`,
+    );
     assert.equal(pixels.absent, pixels.whole, 'no model_valid_until_s means valid to the end');
 
     // the words under the graph, for the app's own flight when its model stops holding early
     const words = await page.evaluate(() => {
       const r = window.__bambooApp.lastResult;
-      return { text: document.getElementById('flight-summary').textContent,
-        rough: Number.isFinite(r.model_valid_until_s) && r.model_valid_until_s < r.flight_time_s };
+      return {
+        text: document.getElementById('flight-summary').textContent,
+        rough: Number.isFinite(r.model_valid_until_s) && r.model_valid_until_s < r.flight_time_s,
+      };
     });
     if (words.rough) assert.match(words.text, /the model is rough here/);
     else assert.doesNotMatch(words.text, /the model is rough here/);
@@ -156,14 +174,22 @@ describe('live flight', () => {
     const withWake = await page.evaluate(() => window.__bambooApp.live.shown.result.max_height_m);
     await page.click('.materials summary');
     await page.check('#paper-air');
-    await page.waitForFunction((h) => window.__bambooApp.live.settled()
-      && window.__bambooApp.live.shown.result.max_height_m !== h, withWake);
+    await page.waitForFunction(
+      (h) => window.__bambooApp.live.settled() && window.__bambooApp.live.shown.result.max_height_m !== h,
+      withWake,
+    );
     const check = await page.evaluate(() => {
       const { live, bamboo, design } = window.__bambooApp;
-      return { shown: live.shown.result.max_height_m, stillAir: bamboo.simulate(design, { inflow: false }).max_height_m };
+      return {
+        shown: live.shown.result.max_height_m,
+        stillAir: bamboo.simulate(design, { inflow: false }).max_height_m,
+      };
     });
     assert.equal(check.shown, check.stillAir, 'the graph shows the flight in still air');
-    assert.ok(check.shown > withWake, `without the downwash it climbs higher (${check.shown} > ${withWake} m)`);
+    assert.ok(
+      check.shown > withWake,
+      `without the downwash it climbs higher (${check.shown} > ${withWake} m)`,
+    );
     await page.reload();
     await page.waitForFunction(() => window.__bambooApp?.readyAt_ms);
     assert.equal(await page.isChecked('#paper-air'), true, 'the choice is remembered');

@@ -21,12 +21,12 @@ import { encodeWebm } from './webm-writer.mjs';
 const harness = useHarness();
 const kRun_ms = 60000;
 const kFilmedFps = 240;
-const kHold_ms = 200;          // each frame's time in the file: 5 fps
+const kHold_ms = 200; // each frame's time in the file: 5 fps
 const kFrames = 64;
-const kGround_px = 620;        // the 0 m tape; the 1 m tape is kPerMetre_px above it
+const kGround_px = 620; // the 0 m tape; the 1 m tape is kPerMetre_px above it
 const kPerMetre_px = 300;
 const kHeightTol_m = 0.01;
-const kRateTol = 0.05;         // relative, for the upward speed and the spin
+const kRateTol = 0.05; // relative, for the upward speed and the spin
 
 // the drawn flight: height (m), upward speed (m/s), spin (rad/s) and blade angle at t seconds
 const truth = (t) => ({
@@ -36,7 +36,10 @@ const truth = (t) => ({
   angle_rad: 0.3 + 160 * 1.5 * (1 - Math.exp(-t / 1.5)),
   x_px: 200 + 200 * t,
 });
-const centrePx = (k) => { const s = truth(k / kFilmedFps); return { x: s.x_px, y: kGround_px - kPerMetre_px * s.height_m }; };
+const centrePx = (k) => {
+  const s = truth(k / kFilmedFps);
+  return { x: s.x_px, y: kGround_px - kPerMetre_px * s.height_m };
+};
 const tipPx = (k) => {
   const c = centrePx(k);
   const a = truth(k / kFilmedFps).angle_rad;
@@ -50,8 +53,18 @@ function drawFrame(ctx, k, scene) {
   ctx.fillRect(0, 0, 480, 640);
   ctx.strokeStyle = '#b8c4cf';
   ctx.lineWidth = 1;
-  for (let x = 0; x <= 480; x += 40) { ctx.beginPath(); ctx.moveTo(x, 0); ctx.lineTo(x, 640); ctx.stroke(); }
-  for (let y = 0; y <= 640; y += 40) { ctx.beginPath(); ctx.moveTo(0, y); ctx.lineTo(480, y); ctx.stroke(); }
+  for (let x = 0; x <= 480; x += 40) {
+    ctx.beginPath();
+    ctx.moveTo(x, 0);
+    ctx.lineTo(x, 640);
+    ctx.stroke();
+  }
+  for (let y = 0; y <= 640; y += 40) {
+    ctx.beginPath();
+    ctx.moveTo(0, y);
+    ctx.lineTo(480, y);
+    ctx.stroke();
+  }
   ctx.fillStyle = '#0a6b2c';
   for (const y of [scene.ground, scene.ground - scene.perMetre]) ctx.fillRect(20, y - 2, 60, 4);
   // the frame index, 8 bits, most significant first
@@ -63,17 +76,25 @@ function drawFrame(ctx, k, scene) {
   const tip = scene.tips[k];
   ctx.strokeStyle = '#111';
   ctx.lineWidth = 6;
-  ctx.beginPath(); ctx.moveTo(c.x, c.y); ctx.lineTo(tip.x, tip.y); ctx.stroke();
+  ctx.beginPath();
+  ctx.moveTo(c.x, c.y);
+  ctx.lineTo(tip.x, tip.y);
+  ctx.stroke();
   ctx.fillStyle = '#f5c400';
-  ctx.beginPath(); ctx.arc(tip.x, tip.y, 6, 0, 7); ctx.fill();
+  ctx.beginPath();
+  ctx.arc(tip.x, tip.y, 6, 0, 7);
+  ctx.fill();
   ctx.fillStyle = '#e0202a';
-  ctx.beginPath(); ctx.arc(c.x, c.y, 10, 0, 7); ctx.fill();
+  ctx.beginPath();
+  ctx.arc(c.x, c.y, 10, 0, 7);
+  ctx.fill();
 }
 
 // films the flight in the page; resolves with the webm as base64
 async function filmFlight(page) {
   const scene = {
-    ground: kGround_px, perMetre: kPerMetre_px,
+    ground: kGround_px,
+    perMetre: kPerMetre_px,
     centres: Array.from({ length: kFrames }, (_, k) => centrePx(k)),
     tips: Array.from({ length: kFrames }, (_, k) => tipPx(k)),
   };
@@ -90,39 +111,50 @@ async function filmFlight(page) {
 
 // the frame indices found at each frame's place in the recording (the middle of its slot)
 async function framesInRecording(page, base64) {
-  return await page.evaluate(async ({ base64, frames, hold }) => {
-    const bytes = Uint8Array.from(atob(base64), (ch) => ch.charCodeAt(0));
-    const video = Object.assign(document.createElement('video'), { muted: true });
-    video.src = URL.createObjectURL(new Blob([bytes], { type: 'video/webm' }));
-    document.body.append(video);  // a detached video shows no new frame after a seek
-    await new Promise((r) => { video.onloadeddata = r; });
-    const c = Object.assign(document.createElement('canvas'), { width: 480, height: 640 });
-    const ctx = c.getContext('2d');
-    const found = [];
-    for (let k = 0; k < frames; k++) {
-      // seeked, and the frame on screen
-      await new Promise((r) => { video.requestVideoFrameCallback(r); video.currentTime = ((k + 0.5) * hold) / 1000; });
-      ctx.drawImage(video, 0, 0);
-      let index = 0;
-      for (let b = 0; b < 8; b++) index = 2 * index + (ctx.getImageData(120 + 30 * b + 13, 17, 1, 1).data[0] > 128 ? 1 : 0);
-      found.push(index);
-    }
-    URL.revokeObjectURL(video.src);
-    video.remove();
-    return found;
-  }, { base64, frames: kFrames, hold: kHold_ms });
+  return await page.evaluate(
+    async ({ base64, frames, hold }) => {
+      const bytes = Uint8Array.from(atob(base64), (ch) => ch.charCodeAt(0));
+      const video = Object.assign(document.createElement('video'), { muted: true });
+      video.src = URL.createObjectURL(new Blob([bytes], { type: 'video/webm' }));
+      document.body.append(video); // a detached video shows no new frame after a seek
+      await new Promise((r) => {
+        video.onloadeddata = r;
+      });
+      const c = Object.assign(document.createElement('canvas'), { width: 480, height: 640 });
+      const ctx = c.getContext('2d');
+      const found = [];
+      for (let k = 0; k < frames; k++) {
+        // seeked, and the frame on screen
+        await new Promise((r) => {
+          video.requestVideoFrameCallback(r);
+          video.currentTime = ((k + 0.5) * hold) / 1000;
+        });
+        ctx.drawImage(video, 0, 0);
+        let index = 0;
+        for (let b = 0; b < 8; b++)
+          index = 2 * index + (ctx.getImageData(120 + 30 * b + 13, 17, 1, 1).data[0] > 128 ? 1 : 0);
+        found.push(index);
+      }
+      URL.revokeObjectURL(video.src);
+      video.remove();
+      return found;
+    },
+    { base64, frames: kFrames, hold: kHold_ms },
+  );
 }
 
 // the frame index the dialog's video shows, read from its squares
-const shownIndex = (page) => page.evaluate(() => {
-  const video = document.querySelector('#measure-dialog video');
-  const c = Object.assign(document.createElement('canvas'), { width: 480, height: 640 });
-  const ctx = c.getContext('2d');
-  ctx.drawImage(video, 0, 0);
-  let k = 0;
-  for (let b = 0; b < 8; b++) k = 2 * k + (ctx.getImageData(120 + 30 * b + 13, 17, 1, 1).data[0] > 128 ? 1 : 0);
-  return k;
-});
+const shownIndex = (page) =>
+  page.evaluate(() => {
+    const video = document.querySelector('#measure-dialog video');
+    const c = Object.assign(document.createElement('canvas'), { width: 480, height: 640 });
+    const ctx = c.getContext('2d');
+    ctx.drawImage(video, 0, 0);
+    let k = 0;
+    for (let b = 0; b < 8; b++)
+      k = 2 * k + (ctx.getImageData(120 + 30 * b + 13, 17, 1, 1).data[0] > 128 ? 1 : 0);
+    return k;
+  });
 
 async function goTo(page, target) {
   for (;;) {
@@ -153,11 +185,16 @@ describe('measure', () => {
     const webm = Buffer.from(base64, 'base64');
     fs.writeFileSync(saveArtifact('measure-flight.webm'), webm);
     // every frame is at its place in the file
-    assert.deepEqual(await framesInRecording(page, base64), Array.from({ length: kFrames }, (_, k) => k));
+    assert.deepEqual(
+      await framesInRecording(page, base64),
+      Array.from({ length: kFrames }, (_, k) => k),
+    );
 
     await page.click('#measure-video');
     await page.setInputFiles('#measure-file', { name: 'flight.webm', mimeType: 'video/webm', buffer: webm });
-    await page.waitForFunction(() => window.__bambooApp.measure.dialog.state.loaded, null, { timeout: 20000 });
+    await page.waitForFunction(() => window.__bambooApp.measure.dialog.state.loaded, null, {
+      timeout: 20000,
+    });
     // the file's own rate (5 fps, with the recorder's jitter) is read where the browser says it
     const note = await page.textContent('#measure-fps-note');
     const read = /about ([\d.]+) frames/.exec(note);
@@ -183,7 +220,10 @@ describe('measure', () => {
     for (const frame of visit) {
       await goTo(page, frame);
       assert.equal(await shownIndex(page), frame, 'the video shows the frame the panel says');
-      assert.match(await page.textContent('#measure-frame'), new RegExp(`^Frame ${frame} of ${kFrames} · ${(frame / kFilmedFps).toFixed(4)} s$`));
+      assert.match(
+        await page.textContent('#measure-frame'),
+        new RegExp(`^Frame ${frame} of ${kFrames} · ${(frame / kFilmedFps).toFixed(4)} s$`),
+      );
       if (copterFrames.has(frame)) {
         await page.click('#measure-tool-copter');
         await clickVideo(page, centrePx(frame));
@@ -212,11 +252,18 @@ describe('measure', () => {
     snapshots.forEach((n, i) => {
       const s = saved.snapshots[i];
       const want = truth(n / kFilmedFps);
-      t.diagnostic(`frame ${n}: height ${(100 * (s.height_m - want.height_m)).toFixed(2)} cm off, ` +
-        `speed ${(100 * (s.velocity_m_s / want.velocity_m_s - 1)).toFixed(2)} %, spin ${(100 * (s.omega_rad_s / want.omega_rad_s - 1)).toFixed(2)} %`);
+      t.diagnostic(
+        `frame ${n}: height ${(100 * (s.height_m - want.height_m)).toFixed(2)} cm off, ` +
+          `speed ${(100 * (s.velocity_m_s / want.velocity_m_s - 1)).toFixed(2)} %, spin ${(100 * (s.omega_rad_s / want.omega_rad_s - 1)).toFixed(2)} %`,
+      );
       near(s.t_s, (n - snapshots[0]) / kFilmedFps, 1e-9, `snapshot ${i} t_s`);
       near(s.height_m, want.height_m, kHeightTol_m, `snapshot ${i} height_m`);
-      near(s.velocity_m_s, want.velocity_m_s, kRateTol * Math.abs(want.velocity_m_s), `snapshot ${i} velocity_m_s`);
+      near(
+        s.velocity_m_s,
+        want.velocity_m_s,
+        kRateTol * Math.abs(want.velocity_m_s),
+        `snapshot ${i} velocity_m_s`,
+      );
       near(s.omega_rad_s, want.omega_rad_s, kRateTol * want.omega_rad_s, `snapshot ${i} omega_rad_s`);
     });
     assert.match(await page.textContent('#measure-measured'), /^1 flight from videos\.$/);
@@ -225,8 +272,13 @@ describe('measure', () => {
     const [file] = await Promise.all([page.waitForEvent('download'), page.click('#measure-export-flights')]);
     assert.equal(file.suggestedFilename(), 'measured.flights.json');
     const text = fs.readFileSync(await file.path(), 'utf8');
-    const back = await page.evaluate((t) => window.__bambooApp.bamboo.readFlights(t).then((set) => set.flights), text);
-    assert.deepEqual(back, [{ name: 'filmed classic', role: 'training', design_name: 'Classic two-blade', snapshots: 3 }]);
+    const back = await page.evaluate(
+      (t) => window.__bambooApp.bamboo.readFlights(t).then((set) => set.flights),
+      text,
+    );
+    assert.deepEqual(back, [
+      { name: 'filmed classic', role: 'training', design_name: 'Classic two-blade', snapshots: 3 },
+    ]);
 
     // into Calibrate, alone, and a one-centre fit in the worker
     await page.click('#measure-to-calibrate');
@@ -234,20 +286,35 @@ describe('measure', () => {
     assert.match(await page.textContent('#calibrate-loaded'), /1 flight, 1 to learn from/);
     await page.fill('#calibrate-centers', '1');
     await page.click('#calibrate-start');
-    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, { timeout: kRun_ms });
+    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, {
+      timeout: kRun_ms,
+    });
     const fit = await page.evaluate(() => {
       const r = window.__bambooApp.calibrate.state.result;
-      return { flights: r.flights.map((f) => f.name), cancelled: r.cancelled, aero: typeof r.aero,
-        measured: { height_m: Array.from(r.flights[0].measured.height_m), spin_rad_s: Array.from(r.flights[0].measured.spin_rad_s) } };
+      return {
+        flights: r.flights.map((f) => f.name),
+        cancelled: r.cancelled,
+        aero: typeof r.aero,
+        measured: {
+          height_m: Array.from(r.flights[0].measured.height_m),
+          spin_rad_s: Array.from(r.flights[0].measured.spin_rad_s),
+        },
+      };
     });
-    assert.deepEqual({ ...fit, measured: undefined }, { flights: ['filmed classic'], cancelled: false, aero: 'string', measured: undefined });
+    assert.deepEqual(
+      { ...fit, measured: undefined },
+      { flights: ['filmed classic'], cancelled: false, aero: 'string', measured: undefined },
+    );
     // the worker's reader saw the values the panel wrote
     saved.snapshots.forEach((s, i) => {
       near(fit.measured.height_m[i], s.height_m, 1e-9, `fitted flight's height ${i}`);
       near(fit.measured.spin_rad_s[i], s.omega_rad_s, 1e-9, `fitted flight's spin ${i}`);
     });
     // every string the panel showed is in the catalogue (the app's own module instance)
-    assert.deepEqual(await page.evaluate(() => import('/app/i18n/i18n.mjs').then((m) => m.missingKeys())), []);
+    assert.deepEqual(
+      await page.evaluate(() => import('/app/i18n/i18n.mjs').then((m) => m.missingKeys())),
+      [],
+    );
     assert.deepEqual(page.errors, []);
     await page.context().close();
   });
@@ -277,18 +344,28 @@ describe('measure', () => {
     // after a reload the log is still there, with the prediction for each flight
     await page.reload();
     await page.waitForFunction(() => window.__bambooApp?.ready === true);
-    const kept = await page.evaluate(() => window.__bambooApp.measure.store.log.map((e) => [e.time_aloft_s, e.peak_height_m, e.design.name]));
-    assert.deepEqual(kept, [[logged[0], 2.1, 'Classic two-blade'], [logged[1], null, 'Classic two-blade']]);
+    const kept = await page.evaluate(() =>
+      window.__bambooApp.measure.store.log.map((e) => [e.time_aloft_s, e.peak_height_m, e.design.name]),
+    );
+    assert.deepEqual(kept, [
+      [logged[0], 2.1, 'Classic two-blade'],
+      [logged[1], null, 'Classic two-blade'],
+    ]);
     assert.equal(await page.locator('#measure-log tbody tr').count(), 2);
     assert.equal(await page.inputValue('#measure-log tbody tr:first-child input'), '2.1');
-    assert.match(await page.textContent('#measure-log tbody tr:first-child td:nth-child(4)'), /^\d+\.\d\d speak \d+\.\d\d m$/);
-    const inkOf = (color) => page.evaluate((rgb) => {
-      const c = document.getElementById('measure-chart');
-      const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-      let n = 0;
-      for (let i = 0; i < data.length; i += 4) if (data[i] === rgb[0] && data[i + 1] === rgb[1] && data[i + 2] === rgb[2]) n++;
-      return n;
-    }, color);
+    assert.match(
+      await page.textContent('#measure-log tbody tr:first-child td:nth-child(4)'),
+      /^\d+\.\d\d speak \d+\.\d\d m$/,
+    );
+    const inkOf = (color) =>
+      page.evaluate((rgb) => {
+        const c = document.getElementById('measure-chart');
+        const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let n = 0;
+        for (let i = 0; i < data.length; i += 4)
+          if (data[i] === rgb[0] && data[i + 1] === rgb[1] && data[i + 2] === rgb[2]) n++;
+        return n;
+      }, color);
     const kLearnedRgb = [0x1c, 0x64, 0xd8];
     assert.equal(await inkOf(kLearnedRgb), 0, 'no learned points before a fit');
 
@@ -298,30 +375,44 @@ describe('measure', () => {
     await page.waitForFunction(() => window.__bambooApp.calibrate.state.loaded !== null);
     await page.fill('#calibrate-centers', '1');
     await page.click('#calibrate-start');
-    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, { timeout: kRun_ms });
-    assert.match(await page.textContent('#measure-log tbody tr:first-child td:nth-child(4)'), /^\d+\.\d\d slearned \d+\.\d\d speak \d+\.\d\d m$/);
-    assert.ok(await inkOf(kLearnedRgb) > 20, 'learned points drawn');
+    await page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, {
+      timeout: kRun_ms,
+    });
+    assert.match(
+      await page.textContent('#measure-log tbody tr:first-child td:nth-child(4)'),
+      /^\d+\.\d\d slearned \d+\.\d\d speak \d+\.\d\d m$/,
+    );
+    assert.ok((await inkOf(kLearnedRgb)) > 20, 'learned points drawn');
     await page.locator('#measure-panel').scrollIntoViewIfNeeded();
     await page.locator('#measure-panel').screenshot({ path: saveArtifact('measure-log-laptop.png') });
 
     const [file] = await Promise.all([page.waitForEvent('download'), page.click('#measure-export-log')]);
     const exported = JSON.parse(fs.readFileSync(await file.path(), 'utf8'));
     assert.equal(exported.format, 'bamboo-copter-flight-log');
-    assert.deepEqual(exported.flights.map((f) => f.time_aloft_s), logged);
+    assert.deepEqual(
+      exported.flights.map((f) => f.time_aloft_s),
+      logged,
+    );
     assert.deepEqual(page.errors, []);
     await page.context().close();
   });
 
-  for (const [name, width, height] of [['phone', 390, 844], ['tablet', 1024, 768], ['laptop', 1366, 768]]) {
+  for (const [name, width, height] of [
+    ['phone', 390, 844],
+    ['tablet', 1024, 768],
+    ['laptop', 1366, 768],
+  ]) {
     test(`the panel and the video dialog fit a ${name} screen (${width}x${height})`, async () => {
       const page = await openApp(harness, { width, height });
       await page.locator('#measure-panel').scrollIntoViewIfNeeded();
       await page.locator('#measure-panel').screenshot({ path: saveArtifact(`measure-panel-${name}.png`) });
       await page.click('#measure-video');
       await page.screenshot({ path: saveArtifact(`measure-dialog-${name}.png`) });
-      const overflow = await page.evaluate(() => [...document.querySelectorAll('#measure-panel *, #measure-dialog *')]
-        .filter((e) => e.getClientRects().length && e.getBoundingClientRect().right > window.innerWidth + 1)
-        .map((e) => e.id || e.className || e.tagName));
+      const overflow = await page.evaluate(() =>
+        [...document.querySelectorAll('#measure-panel *, #measure-dialog *')]
+          .filter((e) => e.getClientRects().length && e.getBoundingClientRect().right > window.innerWidth + 1)
+          .map((e) => e.id || e.className || e.tagName),
+      );
       assert.deepEqual(overflow, []);
       assert.deepEqual(page.errors, []);
       await page.context().close();

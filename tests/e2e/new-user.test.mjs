@@ -9,7 +9,8 @@ import { appState, drawStroke, openApp, openExample, toClient, useHarness, wingS
 
 const harness = useHarness();
 
-const overlaps = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+const overlaps = (a, b) =>
+  a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 
 describe('a new user', () => {
   test('a stroke that starts on a wing inside the dashed circle draws a new wing, it does not turn that wing', async () => {
@@ -21,7 +22,11 @@ describe('a new user', () => {
     await drawStroke(page, stroke);
     const after = (await appState(page)).design;
     assert.equal(after.wings.length, before.wings.length + 1, 'a new wing');
-    assert.equal(after.wings[0].mounting_direction_deg, before.wings[0].mounting_direction_deg, 'wing 1 not turned');
+    assert.equal(
+      after.wings[0].mounting_direction_deg,
+      before.wings[0].mounting_direction_deg,
+      'wing 1 not turned',
+    );
     // a tap inside the circle on a wing still chooses it
     const root = await toClient(page, [25, 0]);
     await page.mouse.click(root.x, root.y);
@@ -39,7 +44,11 @@ describe('a new user', () => {
     await size.fill('120');
     await size.press('Enter');
     const { design } = await appState(page);
-    assert.deepEqual(design.wings.map((w) => w.scale), [1.2, 1.2, 1.2], 'every copy resized');
+    assert.deepEqual(
+      design.wings.map((w) => w.scale),
+      [1.2, 1.2, 1.2],
+      'every copy resized',
+    );
     assert.match(await page.textContent('#size-copies'), /all 3 copies/);
 
     // a wing at 359.7 degrees reads 0
@@ -50,7 +59,10 @@ describe('a new user', () => {
       app.history.commit(d);
     });
     await page.waitForFunction(() => window.__bambooApp.live.last?.design === window.__bambooApp.design);
-    assert.equal(await page.getByRole('spinbutton', { name: 'Direction around the stick in degrees' }).inputValue(), '0');
+    assert.equal(
+      await page.getByRole('spinbutton', { name: 'Direction around the stick in degrees' }).inputValue(),
+      '0',
+    );
 
     // a new wing reaching 170 mm, beyond the view, brings the view back round the copter
     await page.click('#new-design');
@@ -63,12 +75,15 @@ describe('a new user', () => {
     const tip = await toClient(page, [170, 0]);
     const box = await page.locator('#editor').boundingBox();
     assert.ok(tip.x < box.x + box.width, 'the wing tip is on the canvas');
-    assert.ok(await page.evaluate(() => window.__bambooApp.editor.zoom) < zoom0, 'zoomed out');
+    assert.ok((await page.evaluate(() => window.__bambooApp.editor.zoom)) < zoom0, 'zoomed out');
     await page.context().close();
   });
 
   test('Help opens with a tap on a touch screen and says what Make, Optimize and Export do', async () => {
-    const context = await harness.browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+    const context = await harness.browser.newContext({
+      viewport: { width: 1024, height: 768 },
+      hasTouch: true,
+    });
     const page = await openApp(harness, { context });
     await page.tap('#help');
     const dialog = page.locator('#help-dialog');
@@ -83,13 +98,21 @@ describe('a new user', () => {
   });
 
   test('a notice never covers the graph title or its legend', async () => {
-    for (const [width, height] of [[1366, 768], [1024, 768], [390, 844]]) {
+    for (const [width, height] of [
+      [1366, 768],
+      [1024, 768],
+      [390, 844],
+    ]) {
       const page = await openApp(harness, { width, height });
-      await page.evaluate(() => window.__bambooApp.messages.note('Opened "a design with a rather long name to make the notice wide".'));
+      await page.evaluate(() =>
+        window.__bambooApp.messages.note(
+          'Opened "a design with a rather long name to make the notice wide".',
+        ),
+      );
       const message = await page.locator('#message').boundingBox();
       const title = await page.locator('#graph-title').boundingBox();
       const graph = await page.locator('#graph').boundingBox();
-      const legend = { x: graph.x, y: graph.y, width: graph.width, height: 30 };  // the legend's row
+      const legend = { x: graph.x, y: graph.y, width: graph.width, height: 30 }; // the legend's row
       assert.ok(!overlaps(message, title), `${width}x${height}: not over the title`);
       assert.ok(!overlaps(message, legend), `${width}x${height}: not over the legend`);
       await page.context().close();
@@ -99,10 +122,17 @@ describe('a new user', () => {
   test('a broken file: plain words first, the parser words on the Details line', async () => {
     const page = await openApp(harness);
     const broken = '{\n  "format": "bamboo-copter-design",\n  "wings": [\n}\n';
-    await page.setInputFiles('#file-input', { name: 'mine.bamboo.json', mimeType: 'application/json', buffer: Buffer.from(broken) });
+    await page.setInputFiles('#file-input', {
+      name: 'mine.bamboo.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(broken),
+    });
     await page.waitForFunction(() => window.__bambooApp.messages.kind === 'problem');
     const { message, details } = await appState(page);
-    assert.match(message, /^"mine\.bamboo\.json" could not be opened: it is not a copter design this app can read/);
+    assert.match(
+      message,
+      /^"mine\.bamboo\.json" could not be opened: it is not a copter design this app can read/,
+    );
     assert.doesNotMatch(message, /parse|line \d|column|expected/);
     assert.match(details, /line|parse|expected/i, details);
     assert.equal(await page.isVisible('.message-details code'), false, 'the details are folded');

@@ -14,15 +14,27 @@ const harness = useHarness();
 
 // the worker controls the page and its install has filled the cache (the install fetches
 // some 90 files, seconds on a loaded machine)
-const kMustKeep = ['/index.html', '/wasm/bamboo_wasm.wasm', '/vendor/three/three.module.js', '/data/designs/index.json', '/data/designs/three-blade.bamboo.json'];
-const controlled = (page) => waitForAsync(page, async (files) => {
-  const registration = await window.__bambooApp.offline;
-  if (!registration?.active || !navigator.serviceWorker.controller) return false;
-  const names = await caches.keys();
-  if (names.length === 0) return false;
-  const kept = new Set((await (await caches.open(names[0])).keys()).map((r) => new URL(r.url).pathname));
-  return files.every((file) => kept.has(file));
-}, kMustKeep, 60000);
+const kMustKeep = [
+  '/index.html',
+  '/wasm/bamboo_wasm.wasm',
+  '/vendor/three/three.module.js',
+  '/data/designs/index.json',
+  '/data/designs/three-blade.bamboo.json',
+];
+const controlled = (page) =>
+  waitForAsync(
+    page,
+    async (files) => {
+      const registration = await window.__bambooApp.offline;
+      if (!registration?.active || !navigator.serviceWorker.controller) return false;
+      const names = await caches.keys();
+      if (names.length === 0) return false;
+      const kept = new Set((await (await caches.open(names[0])).keys()).map((r) => new URL(r.url).pathname));
+      return files.every((file) => kept.has(file));
+    },
+    kMustKeep,
+    60000,
+  );
 
 // every module web/app/main.mjs imports, following static imports (the service worker keeps
 // what the page preloads; the first visit's own fetches happen before it controls the page)
@@ -40,10 +52,15 @@ describe('offline', () => {
   test('every module the app imports is preloaded by index.html, so the service worker keeps it', () => {
     const web = path.join(root, 'web');
     const html = fs.readFileSync(path.join(web, 'index.html'), 'utf8');
-    const preloaded = new Set([...html.matchAll(/rel="modulepreload" href="([^"]+)"/g)].map((m) => path.join(web, m[1])));
+    const preloaded = new Set(
+      [...html.matchAll(/rel="modulepreload" href="([^"]+)"/g)].map((m) => path.join(web, m[1])),
+    );
     const modules = [...staticImports(path.join(web, 'app/main.mjs'))];
     assert.ok(modules.length > 40, `the import graph was read (${modules.length} modules)`);
-    assert.deepEqual(modules.filter((file) => !preloaded.has(file)).map((file) => path.relative(web, file)), []);
+    assert.deepEqual(
+      modules.filter((file) => !preloaded.has(file)).map((file) => path.relative(web, file)),
+      [],
+    );
   });
 
   test('after one visit the app starts and opens an example with no network', async (t) => {
@@ -52,7 +69,12 @@ describe('offline', () => {
     const context = await harness.browser.newContext();
     // a failure before the server stops must not leave it running (the test file would not exit)
     let stopped = false;
-    const stop = async () => { if (!stopped) { stopped = true; await server.close(); } };
+    const stop = async () => {
+      if (!stopped) {
+        stopped = true;
+        await server.close();
+      }
+    };
     t.after(stop);
     const page = await openApp({ ...harness, url: server.url }, { context });
     await controlled(page);
@@ -69,9 +91,15 @@ describe('offline', () => {
     await page.reload();
     await waitReady(page);
     await page.selectOption('#examples', 'three-blade.bamboo.json');
-    await page.waitForFunction(() => window.__bambooApp.design.wings.length === 3 && window.__bambooApp.lastResult);
+    await page.waitForFunction(
+      () => window.__bambooApp.design.wings.length === 3 && window.__bambooApp.lastResult,
+    );
     await page.waitForFunction(() => window.__bambooApp.view3dReady);
-    assert.deepEqual(await page.evaluate(() => window.__bambooApp.problems), [], 'the simulator, the graph and the 3D view all started');
+    assert.deepEqual(
+      await page.evaluate(() => window.__bambooApp.problems),
+      [],
+      'the simulator, the graph and the 3D view all started',
+    );
     await context.close();
   });
 
@@ -96,7 +124,9 @@ describe('offline', () => {
       await new Promise((resolve) => {
         const worker = next.installing ?? next.waiting ?? next.active;
         if (worker.state === 'activated') resolve();
-        worker.addEventListener('statechange', () => { if (worker.state === 'activated') resolve(); });
+        worker.addEventListener('statechange', () => {
+          if (worker.state === 'activated') resolve();
+        });
       });
       return await caches.keys();
     });

@@ -8,8 +8,8 @@ import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
 import { appState, openApp, openExample, saveArtifact, useHarness } from './harness.mjs';
 
-const kCenterTol_m = 0.0005;   // COM within 0.5 mm of the stick
-const kRun_ms = 30000;         // generous: the run takes about a second on this machine
+const kCenterTol_m = 0.0005; // COM within 0.5 mm of the stick
+const kRun_ms = 30000; // generous: the run takes about a second on this machine
 
 const harness = useHarness();
 
@@ -52,14 +52,25 @@ describe('optimize', () => {
     await flightShown(page);
 
     const seen = await page.evaluate(() => window.__optimizeSeen);
-    assert.ok(seen.stages.some((s) => /Centring/.test(s)), `stages shown: ${seen.stages.join(' | ')}`);
-    assert.ok(seen.stages.some((s) => /best so far: up \d+\.\d\d s, to \d+\.\d\d m/.test(s)),
-      `best flight shown: ${seen.stages.join(' | ')}`);
-    assert.ok(seen.values.some((v) => v > 0), 'the bar moved');
+    assert.ok(
+      seen.stages.some((s) => /Centring/.test(s)),
+      `stages shown: ${seen.stages.join(' | ')}`,
+    );
+    assert.ok(
+      seen.stages.some((s) => /best so far: up \d+\.\d\d s, to \d+\.\d\d m/.test(s)),
+      `best flight shown: ${seen.stages.join(' | ')}`,
+    );
+    assert.ok(
+      seen.values.some((v) => v > 0),
+      'the bar moved',
+    );
     assert.equal(await page.isHidden('#optimize-status'), true, 'the bar goes away at the end');
 
     const done = await appState(page);
-    assert.notDeepEqual(done.design.wings.map((w) => w.scale), start.design.wings.map((w) => w.scale));
+    assert.notDeepEqual(
+      done.design.wings.map((w) => w.scale),
+      start.design.wings.map((w) => w.scale),
+    );
     const com = await page.evaluate(() => window.__bambooApp.massProps.com_to_stick_axis_m);
     assert.ok(com < kCenterTol_m, `centre of mass ${com} m from the stick`);
     assert.equal(done.flight.failed, false, 'the optimized design stays upright');
@@ -73,7 +84,10 @@ describe('optimize', () => {
     // the result line covers no part of the graph (nor its legend)
     const graph = await page.locator('#graph').boundingBox();
     const line = await page.locator('#optimize-result').boundingBox();
-    assert.ok(line.y + line.height <= graph.y, `result ends at ${line.y + line.height}, graph starts at ${graph.y}`);
+    assert.ok(
+      line.y + line.height <= graph.y,
+      `result ends at ${line.y + line.height}, graph starts at ${graph.y}`,
+    );
     await page.screenshot({ path: saveArtifact('optimize-result-1366.png') });
 
     // one undo brings the user's design back, and the comparison goes
@@ -93,12 +107,16 @@ describe('optimize', () => {
     const start = await appState(page);
     await watchProgress(page);
     await page.click('#optimize');
-    await page.waitForFunction(() => window.__optimizeSeen.stages.some((s) => /best so far/.test(s)), null,
-      { timeout: kRun_ms });
+    await page.waitForFunction(() => window.__optimizeSeen.stages.some((s) => /best so far/.test(s)), null, {
+      timeout: kRun_ms,
+    });
     await page.click('#optimize-cancel');
     await resultShown(page);
     await flightShown(page);
-    assert.match(await page.textContent('#optimize-result-text'), /^Stopped early: kept the best design so far/);
+    assert.match(
+      await page.textContent('#optimize-result-text'),
+      /^Stopped early: kept the best design so far/,
+    );
     const kept = await appState(page);
     assert.notDeepEqual(kept.design, start.design, 'the aligned design was kept');
     assert.equal(kept.flight.failed, false);
@@ -126,7 +144,10 @@ describe('optimize', () => {
     await page.click('#optimize');
     await resultShown(page);
     const seen = await page.evaluate(() => window.__optimizeSeen);
-    assert.ok(seen.stages.some((s) => /Improving spin and lift… cost/.test(s)), seen.stages.join(' | '));
+    assert.ok(
+      seen.stages.some((s) => /Improving spin and lift… cost/.test(s)),
+      seen.stages.join(' | '),
+    );
     await page.screenshot({ path: saveArtifact('optimize-result-390.png') });
     assert.deepEqual(page.errors, []);
     await page.context().close();

@@ -7,7 +7,8 @@ import { paperForLocales } from '../../web/app/io/paper-size.mjs';
 
 test('Letter for US and Canadian locales, A4 elsewhere', () => {
   for (const tag of ['en-US', 'en-CA', 'fr-CA', 'es-US']) assert.equal(paperForLocales([tag]), 'letter', tag);
-  for (const tag of ['en-GB', 'ja-JP', 'ja', 'de-DE', 'en', 'fr']) assert.equal(paperForLocales([tag]), 'a4', tag);
+  for (const tag of ['en-GB', 'ja-JP', 'ja', 'de-DE', 'en', 'fr'])
+    assert.equal(paperForLocales([tag]), 'a4', tag);
 });
 
 test('the first usable tag decides; nonsense gives A4', () => {

@@ -14,16 +14,23 @@ import { startServer } from '../../scripts/serve.mjs';
 const webDir = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../web');
 
 let server;
-before(async () => { server = await startServer({ port: 0 }); });
-after(async () => { await server?.close(); });
+before(async () => {
+  server = await startServer({ port: 0 });
+});
+after(async () => {
+  await server?.close();
+});
 
 // raw GET without URL normalisation, so "../" reaches the server as typed
 function get(rawPath) {
   return new Promise((resolve, reject) => {
-    const req = http.request({ host: '127.0.0.1', port: server.port, path: rawPath, method: 'GET' }, (res) => {
-      res.resume();
-      res.on('end', () => resolve(res));
-    });
+    const req = http.request(
+      { host: '127.0.0.1', port: server.port, path: rawPath, method: 'GET' },
+      (res) => {
+        res.resume();
+        res.on('end', () => resolve(res));
+      },
+    );
     req.on('error', reject);
     req.end();
   });
@@ -52,10 +59,10 @@ test('serves the app, three.js and the data with the right MIME types', async ()
   }
 });
 
-test('the CSP allows a page\'s own inline blocks by hash and no other inline script', async () => {
+test("the CSP allows a page's own inline blocks by hash and no other inline script", async () => {
   const res = await get('/');
   const csp = res.headers['content-security-policy'];
-  assert.match(csp, /script-src 'self' 'wasm-unsafe-eval' 'sha256-[A-Za-z0-9+/=]+'/);  // the import map
+  assert.match(csp, /script-src 'self' 'wasm-unsafe-eval' 'sha256-[A-Za-z0-9+/=]+'/); // the import map
   assert.doesNotMatch(csp, /unsafe-inline|'unsafe-eval'/);
 });
 
@@ -65,10 +72,18 @@ function rawRequest(request, timeout_ms = 3000) {
   return new Promise((resolve, reject) => {
     const socket = net.connect(server.port, '127.0.0.1');
     let reply = '';
-    const timer = setTimeout(() => { socket.destroy(); reject(new Error(`no answer in ${timeout_ms} ms to ${JSON.stringify(request)}`)); }, timeout_ms);
-    socket.on('data', (chunk) => { reply += chunk; });
+    const timer = setTimeout(() => {
+      socket.destroy();
+      reject(new Error(`no answer in ${timeout_ms} ms to ${JSON.stringify(request)}`));
+    }, timeout_ms);
+    socket.on('data', (chunk) => {
+      reply += chunk;
+    });
     socket.on('error', () => {});
-    socket.on('close', () => { clearTimeout(timer); resolve(reply.split('\r\n')[0]); });
+    socket.on('close', () => {
+      clearTimeout(timer);
+      resolve(reply.split('\r\n')[0]);
+    });
     socket.write(request);
   });
 }
@@ -87,8 +102,12 @@ test('malformed request lines and URLs answer 400 and the server keeps serving',
     assert.match(status, /^HTTP\/1\.1 4\d\d /, `${target}: ${status}`);
     await expectStillServing();
   }
-  for (const request of ['GARBAGE\r\n\r\n', 'GET / HTTP/9.9\r\n\r\n', 'GET /\x00 HTTP/1.1\r\n\r\n',
-    `GET / HTTP/1.1\r\nHost: 127.0.0.1:${server.port}\r\nContent-Length: -1\r\n\r\n`]) {
+  for (const request of [
+    'GARBAGE\r\n\r\n',
+    'GET / HTTP/9.9\r\n\r\n',
+    'GET /\x00 HTTP/1.1\r\n\r\n',
+    `GET / HTTP/1.1\r\nHost: 127.0.0.1:${server.port}\r\nContent-Length: -1\r\n\r\n`,
+  ]) {
     const status = await rawRequest(request);
     assert.ok(status === '' || /^HTTP\/1\.1 4\d\d /.test(status), `${JSON.stringify(request)}: ${status}`);
     await expectStillServing();
@@ -96,14 +115,27 @@ test('malformed request lines and URLs answer 400 and the server keeps serving',
 });
 
 test('only the Host it listens on is answered (no DNS rebinding)', async () => {
-  assert.match(await rawRequest(`GET / HTTP/1.1\r\nHost: evil.example:${server.port}\r\nConnection: close\r\n\r\n`), / 421 /);
+  assert.match(
+    await rawRequest(`GET / HTTP/1.1\r\nHost: evil.example:${server.port}\r\nConnection: close\r\n\r\n`),
+    / 421 /,
+  );
   assert.match(await rawRequest('GET / HTTP/1.0\r\n\r\n'), / 421 /);
-  assert.match(await rawRequest(`GET / HTTP/1.1\r\nHost: localhost:${server.port}\r\nConnection: close\r\n\r\n`), / 200 /);
+  assert.match(
+    await rawRequest(`GET / HTTP/1.1\r\nHost: localhost:${server.port}\r\nConnection: close\r\n\r\n`),
+    / 200 /,
+  );
   const lan = await startServer({ port: 0, allowedHosts: ['class.local'] });
   try {
     const status = await new Promise((resolve, reject) => {
-      http.get({ host: '127.0.0.1', port: lan.port, path: '/', headers: { host: `class.local:${lan.port}` } },
-        (res) => { res.resume(); resolve(res.statusCode); }).on('error', reject);
+      http
+        .get(
+          { host: '127.0.0.1', port: lan.port, path: '/', headers: { host: `class.local:${lan.port}` } },
+          (res) => {
+            res.resume();
+            resolve(res.statusCode);
+          },
+        )
+        .on('error', reject);
     });
     assert.equal(status, 200);
   } finally {
@@ -113,12 +145,23 @@ test('only the Host it listens on is answered (no DNS rebinding)', async () => {
 
 test('directories named like files, FIFOs and symlinks out of the roots get a status, never a hang', async (t) => {
   const made = [];
-  const make = (name) => { const p = path.join(webDir, name); made.push(p); return p; };
-  t.after(() => { for (const p of made.reverse()) fs.rmSync(p, { recursive: true, force: true }); });
+  const make = (name) => {
+    const p = path.join(webDir, name);
+    made.push(p);
+    return p;
+  };
+  t.after(() => {
+    for (const p of made.reverse()) fs.rmSync(p, { recursive: true, force: true });
+  });
   fs.mkdirSync(path.join(make('__serve-test.html'), 'index.html'), { recursive: true });
   fs.symlinkSync('/etc/passwd', make('__serve-test-link.txt'));
   execFileSync('mkfifo', [make('__serve-test.fifo')]);
-  for (const target of ['/__serve-test.html', '/__serve-test.html/', '/__serve-test-link.txt', '/index.html/']) {
+  for (const target of [
+    '/__serve-test.html',
+    '/__serve-test.html/',
+    '/__serve-test-link.txt',
+    '/index.html/',
+  ]) {
     assert.match(await rawGet(target), / 40\d /, target);
     await expectStillServing();
   }
@@ -126,7 +169,8 @@ test('directories named like files, FIFOs and symlinks out of the roots get a st
   const fifo = await Promise.all([1, 2, 3, 4, 5].map(() => rawGet('/__serve-test.fifo')));
   for (const status of fifo) assert.match(status, / 403 /);
   await expectStillServing();
-  if (process.getuid?.() !== 0) {  // root reads any file, so this case needs a normal user
+  if (process.getuid?.() !== 0) {
+    // root reads any file, so this case needs a normal user
     fs.writeFileSync(make('__serve-test-secret.txt'), 'x');
     fs.chmodSync(path.join(webDir, '__serve-test-secret.txt'), 0);
     assert.match(await rawGet('/__serve-test-secret.txt'), / 403 /);
@@ -145,11 +189,15 @@ test('routes answer before the static files', async () => {
   });
   try {
     const body = await new Promise((resolve, reject) => {
-      http.get({ host: '127.0.0.1', port: api.port, path: '/api/ping?x=pong' }, (res) => {
-        let text = '';
-        res.on('data', (c) => { text += c; });
-        res.on('end', () => resolve(text));
-      }).on('error', reject);
+      http
+        .get({ host: '127.0.0.1', port: api.port, path: '/api/ping?x=pong' }, (res) => {
+          let text = '';
+          res.on('data', (c) => {
+            text += c;
+          });
+          res.on('end', () => resolve(text));
+        })
+        .on('error', reject);
     });
     assert.equal(body, 'pong');
   } finally {
@@ -158,8 +206,14 @@ test('routes answer before the static files', async () => {
 });
 
 test('refuses paths that leave the served folders', async () => {
-  for (const path of ['/../package.json', '/data/../../package.json', '/data/..%2f..%2fpackage.json',
-    '/vendor/three/..%2f..%2f..%2fpackage.json', '/%2e%2e/%2e%2e/etc/passwd', '/app/%00.mjs']) {
+  for (const path of [
+    '/../package.json',
+    '/data/../../package.json',
+    '/data/..%2f..%2fpackage.json',
+    '/vendor/three/..%2f..%2f..%2fpackage.json',
+    '/%2e%2e/%2e%2e/etc/passwd',
+    '/app/%00.mjs',
+  ]) {
     const res = await get(path);
     assert.ok(res.statusCode === 403 || res.statusCode === 404, `${path}: ${res.statusCode}`);
   }

@@ -9,7 +9,7 @@ import { localToTop } from '../../web/app/geometry/top-view.mjs';
 
 const kStickRadius_mm = 2;
 const kAngleTol_deg = 0.5;
-const kPointTol_mm = 1.5;  // the simplification tolerance plus rounding
+const kPointTol_mm = 1.5; // the simplification tolerance plus rounding
 
 // a dense freehand-like stroke: out along direction `deg`, round the tip, back
 function stroke(deg, { reach = 80, half = 12, n = 400, wobble = 0.2 } = {}) {
@@ -17,7 +17,7 @@ function stroke(deg, { reach = 80, half = 12, n = 400, wobble = 0.2 } = {}) {
   const s = Math.sin((deg * Math.PI) / 180);
   const pts = [];
   for (let i = 0; i <= n; i++) {
-    const a = Math.PI * (i / n);  // half an ellipse from below the axis to above it
+    const a = Math.PI * (i / n); // half an ellipse from below the axis to above it
     const x = 3 + (reach - 3) * Math.sin(a);
     const y = -half * Math.cos(a) + wobble * Math.sin(37 * a);
     pts.push([x * c - y * s, x * s + y * c]);
@@ -32,7 +32,10 @@ test('a stroke becomes a closed wing through the stick centre, Phi at the mounti
     const phi = wing.mounting_direction_deg;
     const diff = Math.abs(((phi - deg + 540) % 360) - 180);
     assert.ok(diff < kAngleTol_deg, `direction ${phi} for a stroke drawn at ${deg}`);
-    assert.ok(wing.outline_mm.some(([x, y]) => x === 0 && y === 0), 'closed through the stick centre');
+    assert.ok(
+      wing.outline_mm.some(([x, y]) => x === 0 && y === 0),
+      'closed through the stick centre',
+    );
     assert.ok(wing.outline_mm.length <= kMaxOutlinePoints);
     assert.ok(signedArea(wing.outline_mm) > 0, 'counter-clockwise');
     assert.equal(findSelfCrossing(wing.outline_mm), null);
@@ -52,7 +55,13 @@ test('wing-local y is the leading side: it turns counter-clockwise in the top vi
 
 test('strokes that cannot make a wing are refused in plain words', () => {
   assert.match(strokeToWing([[1, 1]], kStickRadius_mm).error, /longer/);
-  assert.match(strokeToWing(stroke(0).map(([x, y]) => [x + 50, y + 50]), kStickRadius_mm).error, /near the stick/);
+  assert.match(
+    strokeToWing(
+      stroke(0).map(([x, y]) => [x + 50, y + 50]),
+      kStickRadius_mm,
+    ).error,
+    /near the stick/,
+  );
   assert.match(strokeToWing(stroke(0, { reach: 6, half: 2 }), kStickRadius_mm).error, /too small/);
   // a figure of eight crosses itself
   const eight = [];

@@ -10,7 +10,9 @@ const harness = useHarness();
 async function openDemo({ width = 1366, height = 768, deviceScaleFactor = 1 } = {}) {
   const page = await harness.browser.newPage({ viewport: { width, height }, deviceScaleFactor });
   page.errors = [];
-  page.on('console', (message) => { if (message.type() === 'error') page.errors.push(message.text()); });
+  page.on('console', (message) => {
+    if (message.type() === 'error') page.errors.push(message.text());
+  });
   page.on('pageerror', (err) => page.errors.push(err.message));
   await page.goto(`${harness.url}viz-demo.html`);
   await page.waitForFunction(() => window.demo, null, { timeout: 15000 });
@@ -26,7 +28,12 @@ function countRedPixels(page) {
     const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
     let red = 0;
     for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - 211) <= tol && Math.abs(data[i + 1] - 32) <= tol && Math.abs(data[i + 2] - 42) <= tol) red++;
+      if (
+        Math.abs(data[i] - 211) <= tol &&
+        Math.abs(data[i + 1] - 32) <= tol &&
+        Math.abs(data[i + 2] - 42) <= tol
+      )
+        red++;
     }
     return red;
   }, kColorTol);
@@ -63,16 +70,22 @@ describe('flight graph', () => {
 
   test('backing store follows the element size and the pixel ratio', async () => {
     const page = await openDemo({ width: 768, height: 1024, deviceScaleFactor: 2 });
-    const size = () => page.evaluate(() => {
-      const c = document.getElementById('graph');
-      return { w: c.width, h: c.height, cssW: c.clientWidth, cssH: c.clientHeight };
-    });
+    const size = () =>
+      page.evaluate(() => {
+        const c = document.getElementById('graph');
+        return { w: c.width, h: c.height, cssW: c.clientWidth, cssH: c.clientHeight };
+      });
     const first = await size();
     assert.equal(first.w, first.cssW * 2);
     assert.equal(first.h, first.cssH * 2);
-    await page.evaluate(() => { document.getElementById('graph').style.width = '300px'; });
+    await page.evaluate(() => {
+      document.getElementById('graph').style.width = '300px';
+    });
     await page.waitForFunction(() => document.getElementById('graph').width === 600);
-    await page.evaluate(() => { document.getElementById('graph').style.width = ''; demo.showBoth(); });
+    await page.evaluate(() => {
+      document.getElementById('graph').style.width = '';
+      demo.showBoth();
+    });
     await page.screenshot({ path: saveArtifact('viz-graph-two-flights-768x1024.png') });
     assert.deepEqual(page.errors, []);
     await page.close();
@@ -82,7 +95,10 @@ describe('flight graph', () => {
     const page = await openDemo();
     await page.evaluate(() => demo.showNone());
     await page.screenshot({ path: saveArtifact('viz-graph-empty-1366x768.png') });
-    const samples = await page.evaluate(() => { demo.showLong(); return demo.long.t.length; });
+    const samples = await page.evaluate(() => {
+      demo.showLong();
+      return demo.long.t.length;
+    });
     assert.ok(samples >= 1000, `the long flight has ${samples} samples`);
     assert.deepEqual(page.errors, []);
     await page.close();
@@ -122,7 +138,10 @@ describe('3D view', () => {
       demo.view.playFlight(item.result);
       demo.view.setDesign(structuredClone(item.design), item.massProps);
       const same = demo.view.isPlaying();
-      demo.view.setDesign({ ...item.design, wing_height_mm: item.design.wing_height_mm - 10 }, item.massProps);
+      demo.view.setDesign(
+        { ...item.design, wing_height_mm: item.design.wing_height_mm - 10 },
+        item.massProps,
+      );
       return [same, demo.view.isPlaying()];
     });
     assert.deepEqual(kept, [true, false]);

@@ -6,22 +6,28 @@ import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
 import { openApp, openExample, useHarness } from './harness.mjs';
 
-const kRun_ms = 60000;      // generous: an optimisation or a small fit on a busy machine
-const kSilence_ms = 5000;   // the heartbeat timeout the test sets instead of the app's 30 s
+const kRun_ms = 60000; // generous: an optimisation or a small fit on a busy machine
+const kSilence_ms = 5000; // the heartbeat timeout the test sets instead of the app's 30 s
 
 const harness = useHarness();
 
 // the panels as the test drives them: how to start a run, whether it runs, its status box
 const panels = {
   optimize: {
-    async prepare(page) { await openExample(page, 'off-axis.bamboo.json'); },
+    async prepare(page) {
+      await openExample(page, 'off-axis.bamboo.json');
+    },
     start: (page) => page.click('#optimize'),
     buttons: ['#optimize'],
     status: '#optimize-status',
     running: (page) => page.evaluate(() => window.__bambooApp.optimize.running()),
     // a finished run shows its result line beside the button
-    done: (page) => page.waitForFunction(() => !window.__bambooApp.optimize.running() &&
-      !document.getElementById('optimize-result').hidden, null, { timeout: kRun_ms }),
+    done: (page) =>
+      page.waitForFunction(
+        () => !window.__bambooApp.optimize.running() && !document.getElementById('optimize-result').hidden,
+        null,
+        { timeout: kRun_ms },
+      ),
   },
   calibrate: {
     async prepare(page) {
@@ -34,7 +40,10 @@ const panels = {
     buttons: ['#calibrate-start', '#calibrate-example', '#calibrate-open'],
     status: '#calibrate-status',
     running: (page) => page.evaluate(() => window.__bambooApp.calibrate.state.running),
-    done: (page) => page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, { timeout: kRun_ms }),
+    done: (page) =>
+      page.waitForFunction(() => window.__bambooApp.calibrate.state.result !== null, null, {
+        timeout: kRun_ms,
+      }),
   },
 };
 
@@ -56,10 +65,13 @@ ${await response.text()}`;
 // waits until the panel is back: not running, status hidden, every button usable; returns the
 // message with its Details line (a panel may keep the reason there, under plain words)
 async function expectRecovered(page, panel, what) {
-  await page.waitForFunction(() => window.__bambooApp.messages.kind === 'problem', null, { timeout: kRun_ms });
+  await page.waitForFunction(() => window.__bambooApp.messages.kind === 'problem', null, {
+    timeout: kRun_ms,
+  });
   assert.equal(await panel.running(page), false, `${what}: not running any more`);
   assert.equal(await page.isHidden(panel.status), true, `${what}: progress hidden`);
-  for (const button of panel.buttons) assert.equal(await page.isEnabled(button), true, `${what}: ${button} usable`);
+  for (const button of panel.buttons)
+    assert.equal(await page.isEnabled(button), true, `${what}: ${button} usable`);
   return await page.evaluate(() => {
     const { text, details } = window.__bambooApp.messages;
     return details ? `${text} ${details}` : text;
@@ -76,7 +88,11 @@ describe('dead workers', () => {
       const message = await expectRecovered(page, panel, name);
       assert.match(message, /stopped unexpectedly/, message);
       assert.match(message, /test: the worker crashed/, message);
-      assert.equal(await page.evaluate((n) => window.__bambooApp[n].worker.current, name), null, 'the dead worker is gone');
+      assert.equal(
+        await page.evaluate((n) => window.__bambooApp[n].worker.current, name),
+        null,
+        'the dead worker is gone',
+      );
 
       // a fresh worker (the real one again) serves the next run
       await page.unroute(crashing);
@@ -88,10 +104,18 @@ describe('dead workers', () => {
     test(`${name}: a worker killed mid-run falls silent, is noticed and the next run works`, async () => {
       const page = await openApp(harness);
       await panel.prepare(page);
-      await page.evaluate(([n, ms]) => { window.__bambooApp[n].worker.silence_ms = ms; }, [name, kSilence_ms]);
+      await page.evaluate(
+        ([n, ms]) => {
+          window.__bambooApp[n].worker.silence_ms = ms;
+        },
+        [name, kSilence_ms],
+      );
       await panel.start(page);
       // terminate() from outside while the job runs: no event reaches the page, only silence
-      assert.equal(await page.evaluate((n) => window.__bambooApp[n].worker.current.terminate(), name), undefined);
+      assert.equal(
+        await page.evaluate((n) => window.__bambooApp[n].worker.current.terminate(), name),
+        undefined,
+      );
       const message = await expectRecovered(page, panel, name);
       assert.match(message, /stopped answering/, message);
 

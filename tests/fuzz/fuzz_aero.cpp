@@ -8,9 +8,8 @@
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto model = bamboo::fuzz::read_or_refuse(data, size, [](const std::string& text) {
-    return bamboo::read_aero_json(text);
-  });
+  const auto model = bamboo::fuzz::read_or_refuse(
+      data, size, [](const std::string& text) { return bamboo::read_aero_json(text); });
   if (!model) return 0;
   for (const double alpha_deg : {-90.0, -20.0, 0.0, 7.0, 45.0, 90.0, 200.0}) {
     for (const double reynolds : {0.0, 500.0, 5000.0, 1e5}) {

@@ -13,7 +13,8 @@ namespace bamboo::fuzz {
 
 inline std::string any_design(const std::string&) {
   static const std::string text = [] {
-    std::ifstream in(std::string(BAMBOO_DATA_DIR) + "/flights/designs/train-classic-20.bamboo.json");
+    std::ifstream in(std::string(BAMBOO_DATA_DIR) +
+                     "/flights/designs/train-classic-20.bamboo.json");
     std::ostringstream out;
     out << in.rdbuf();
     return out.str();

@@ -28,9 +28,8 @@ bamboo::OptimizeSettings short_run() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const bamboo::CoefficientTable table(bamboo::default_aero_model());
-  const auto design = bamboo::fuzz::read_or_refuse(data, size, [](const std::string& text) {
-    return bamboo::read_design_json(text);
-  });
+  const auto design = bamboo::fuzz::read_or_refuse(
+      data, size, [](const std::string& text) { return bamboo::read_design_json(text); });
   if (!design || design->wings.empty()) return 0;
   const bamboo::OptimizeResult result = bamboo::optimize_design(*design, table, short_run());
   if (!std::isfinite(result.after.total)) std::abort();

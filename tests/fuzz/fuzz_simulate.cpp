@@ -23,14 +23,14 @@ bool finite(const bamboo::FlightSample& s) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const bamboo::CoefficientTable table(bamboo::default_aero_model());
-  const auto design = bamboo::fuzz::read_or_refuse(data, size, [](const std::string& text) {
-    return bamboo::read_design_json(text);
-  });
+  const auto design = bamboo::fuzz::read_or_refuse(
+      data, size, [](const std::string& text) { return bamboo::read_design_json(text); });
   if (!design) return 0;
   bamboo::SimulationSettings settings;
   settings.duration_s = 0.5;
-  const bamboo::Flight flight = bamboo::simulate(
-      bamboo::make_flight_model(*design, kElementsPerWing), table, bamboo::paper_launch(), settings);
+  const bamboo::Flight flight =
+      bamboo::simulate(bamboo::make_flight_model(*design, kElementsPerWing), table,
+                       bamboo::paper_launch(), settings);
   if (flight.samples.empty()) std::abort();
   for (const bamboo::FlightSample& s : flight.samples) {
     if (!finite(s)) std::abort();

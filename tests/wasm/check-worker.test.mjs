@@ -9,7 +9,10 @@ import { bamboo, exampleDesigns, invalidDesigns } from './support.mjs';
 
 async function run(b, ...messages) {
   const replies = [];
-  const handle = createCheckHandler(async () => b, (reply) => replies.push(reply));
+  const handle = createCheckHandler(
+    async () => b,
+    (reply) => replies.push(reply),
+  );
   for (const message of messages) await handle(message);
   return replies;
 }

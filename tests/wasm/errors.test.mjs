@@ -26,7 +26,10 @@ test('every shipped malformed design is refused naming its field, by every entry
     for (const [name, call] of Object.entries(calls)) {
       assert.throws(call, (e) => {
         assert.ok(e instanceof Error, `${file} via ${name}: threw ${e}`);
-        assert.ok(e.message.startsWith(`${field}: `), `${file} via ${name}: "${e.message}" should name ${field}`);
+        assert.ok(
+          e.message.startsWith(`${field}: `),
+          `${file} via ${name}: "${e.message}" should name ${field}`,
+        );
         return true;
       });
     }
@@ -39,7 +42,7 @@ test('a design object is accepted like its text, and its errors name the field t
   assert.deepEqual(b.massProperties(design), b.massProperties(classic()));
   design.wings[0].mounting_angle_deg = 'steep';
   assert.throws(() => b.simulate(design), /^Error: wings\[0\]\.mounting_angle_deg: /);
-  design.wings[0].mounting_angle_deg = NaN;  // JSON.stringify writes null
+  design.wings[0].mounting_angle_deg = NaN; // JSON.stringify writes null
   assert.throws(() => b.massProperties(design), /^Error: wings\[0\]\.mounting_angle_deg: /);
   assert.throws(() => b.massProperties(42), TypeError);
 });
@@ -57,7 +60,10 @@ test('simulate options are checked, naming the option', async () => {
   assert.throws(() => b.simulate(d, { dt_s: 0 }), /^Error: dt_s: /);
   assert.throws(() => b.simulate(d, { dt_s: 'fast' }), /^Error: dt_s: not a finite number/);
   assert.throws(() => b.simulate(d, { duration_s: -1 }), /^Error: duration_s: /);
-  assert.throws(() => b.simulate(d, { duration_s: 600, dt_s: 1e-5 }), /^Error: dt_s: too small for duration_s/);
+  assert.throws(
+    () => b.simulate(d, { duration_s: 600, dt_s: 1e-5 }),
+    /^Error: dt_s: too small for duration_s/,
+  );
   assert.throws(() => b.simulate(d, { sample_interval_s: 20 }), /^Error: sample_interval_s: /);
   // the default spacing shrinks to a flight shorter than it; a given one must fit inside
   assert.equal(b.simulate(d, { duration_s: 0.005 }).t.at(-1), 0.005);
@@ -72,7 +78,11 @@ test('simulate options are checked, naming the option', async () => {
 test('setAero with a bad file throws and keeps the previous model', async () => {
   const b = await bamboo();
   const aero = JSON.parse(defaultAero());
-  const stronger = { ...aero, name: 'stronger plate', parameters: { ...aero.parameters, cl_max: 2.0, cd_normal: 4.0 } };
+  const stronger = {
+    ...aero,
+    name: 'stronger plate',
+    parameters: { ...aero.parameters, cl_max: 2.0, cd_normal: 4.0 },
+  };
   const base = b.coefficients(30, 1e4);
   assert.equal(b.setAero(stronger).name, 'stronger plate');
   const strong = b.coefficients(30, 1e4);
@@ -81,7 +91,10 @@ test('setAero with a bad file throws and keeps the previous model', async () => 
 
   const bad = [
     [{ ...aero, format: 'bamboo-copter-design' }, /^Error: format: /],
-    [{ ...aero, parameters: { ...aero.parameters, cl_max: 'big' } }, /^Error: parameters\.cl_max: not a number/],
+    [
+      { ...aero, parameters: { ...aero.parameters, cl_max: 'big' } },
+      /^Error: parameters\.cl_max: not a number/,
+    ],
     ['{"format": "bamboo-copter-aero", ', /^Error: json: /],
   ];
   for (const [file, message] of bad) {
@@ -89,7 +102,10 @@ test('setAero with a bad file throws and keeps the previous model', async () => 
     assert.deepEqual(b.coefficients(30, 1e4), strong, 'the previous model stays');
     assert.equal(b.aeroInfo().name, 'stronger plate');
   }
-  assert.deepEqual(Array.from(b.simulate(classic(), { duration_s: 0.5 }).height_m), Array.from(flightStrong.height_m));
+  assert.deepEqual(
+    Array.from(b.simulate(classic(), { duration_s: 0.5 }).height_m),
+    Array.from(flightStrong.height_m),
+  );
 
   assert.equal(b.setAero(null).name, aero.name);
   assert.deepEqual(b.coefficients(30, 1e4), base, 'null restores the default');

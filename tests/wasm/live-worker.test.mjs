@@ -14,7 +14,10 @@ const design = (name) => exampleDesigns().find((d) => d.name === name).text;
 // runs messages through one handler in turn; resolves with every reply and its transfer list
 async function run(b, ...messages) {
   const replies = [];
-  const handle = createLiveHandler(async () => b, (reply, transfer = []) => replies.push({ reply, transfer }));
+  const handle = createLiveHandler(
+    async () => b,
+    (reply, transfer = []) => replies.push({ reply, transfer }),
+  );
   for (const message of messages) await handle(message);
   return replies;
 }
@@ -33,10 +36,18 @@ test('a flight comes back with its sequence number, mass and result, the arrays 
 
 test('the coarse options give the coarse flight', async () => {
   const b = await bamboo();
-  const [{ reply }] = await run(b, { type: 'flight', seq: 1, design: design('four-blade'), options: kCoarseOptions });
+  const [{ reply }] = await run(b, {
+    type: 'flight',
+    seq: 1,
+    design: design('four-blade'),
+    options: kCoarseOptions,
+  });
   const coarse = b.simulate(design('four-blade'), kCoarseOptions);
   assert.deepEqual(Array.from(reply.result.height_m), Array.from(coarse.height_m));
-  assert.notDeepEqual(Array.from(reply.result.height_m), Array.from(b.simulate(design('four-blade')).height_m));
+  assert.notDeepEqual(
+    Array.from(reply.result.height_m),
+    Array.from(b.simulate(design('four-blade')).height_m),
+  );
 });
 
 test('a design the core refuses comes back as a problem naming the field, not an error', async () => {
@@ -57,8 +68,12 @@ test('an air model switch applies to the next flight; an unknown message is refu
     const before = b.simulate(design('classic-two-blade'));
     // a weaker plate (less lift) flies differently
     const weaker = { ...aero, name: 'weaker plate', parameters: { ...aero.parameters, cl_max: 1.2 } };
-    const replies = await run(b, { type: 'aero', json: JSON.stringify(weaker) },
-      { type: 'flight', seq: 1, design: design('classic-two-blade') }, { type: 'nonsense' });
+    const replies = await run(
+      b,
+      { type: 'aero', json: JSON.stringify(weaker) },
+      { type: 'flight', seq: 1, design: design('classic-two-blade') },
+      { type: 'nonsense' },
+    );
     assert.equal(b.aeroInfo().name, 'weaker plate');
     assert.equal(replies[0].reply.type, 'flight');
     assert.notEqual(replies[0].reply.result.max_height_m, before.max_height_m);

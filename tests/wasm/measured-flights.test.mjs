@@ -6,7 +6,13 @@ import { readFileSync } from 'node:fs';
 import { test } from 'node:test';
 
 import { measuredFlightsFile, mergedWithExample } from '../../web/app/panels/measure/flights-set.mjs';
-import { framePair, heightOf, readFrame, snapshotValues, turn_rad } from '../../web/app/panels/measure/marks.mjs';
+import {
+  framePair,
+  heightOf,
+  readFrame,
+  snapshotValues,
+  turn_rad,
+} from '../../web/app/panels/measure/marks.mjs';
 import { bamboo, DATA } from './support.mjs';
 
 const kExact = 1e-12;
@@ -18,7 +24,10 @@ const roll = ({ x, y }) => ({
   x: 300 + x * Math.cos(kRoll_rad) - y * Math.sin(kRoll_rad),
   y: 400 + x * Math.sin(kRoll_rad) + y * Math.cos(kRoll_rad),
 });
-const scale = { low: { ...roll({ x: 0, y: 0 }), height_m: 0 }, high: { ...roll({ x: 0, y: -kPerMetre_px }), height_m: 1 } };
+const scale = {
+  low: { ...roll({ x: 0, y: 0 }), height_m: 0 },
+  high: { ...roll({ x: 0, y: -kPerMetre_px }), height_m: 1 },
+};
 // the copter rises at 2 m/s from 1 m and drifts sideways; the blade turns at 150 rad/s
 const at = (k) => {
   const t = k / kFps;
@@ -33,7 +42,11 @@ test('heights come from the projection on the scale line, so a rolled camera rea
 });
 
 test('the two-frame method takes the nearest marks around a frame, or the frame and one side', () => {
-  const marks = new Map([[2, {}], [5, {}], [9, {}]]);
+  const marks = new Map([
+    [2, {}],
+    [5, {}],
+    [9, {}],
+  ]);
   assert.deepEqual(framePair(marks, 5), [2, 9]);
   assert.deepEqual(framePair(marks, 2), [2, 5]);
   assert.deepEqual(framePair(marks, 9), [5, 9]);
@@ -61,9 +74,19 @@ test('marked frames give the height, the upward speed and the spin of a closed-f
   assert.deepEqual(read.spinPair, [9, 11]);
   // around frame 20 the tips are on 11 and 21: too far apart to be sure of the turn
   assert.equal(readFrame(20, { copter, tip }, scale, kFps).omega_rad_s, null);
-  const values = snapshotValues([{ frame: 20, edits: { omega_rad_s: 140 } }, { frame: 10, edits: {} }],
-    { copter, tip }, scale, kFps);
-  assert.deepEqual(values.map((v) => v.frame), [10, 20]);
+  const values = snapshotValues(
+    [
+      { frame: 20, edits: { omega_rad_s: 140 } },
+      { frame: 10, edits: {} },
+    ],
+    { copter, tip },
+    scale,
+    kFps,
+  );
+  assert.deepEqual(
+    values.map((v) => v.frame),
+    [10, 20],
+  );
   near(values[1].t_s, 10 / kFps, kExact, 't_s from the first snapshot');
   assert.equal(values[1].omega_rad_s, 140, 'a typed value wins');
 });
@@ -71,17 +94,22 @@ test('marked frames give the height, the upward speed and the spin of a closed-f
 test('a measured flights file reads back in the core and a one-centre fit runs on it', async () => {
   const b = await bamboo();
   const design = JSON.parse(readFileSync(`${DATA}designs/classic-two-blade.bamboo.json`, 'utf8'));
-  const measured = [{
-    name: 'filmed #1', design,
-    snapshots: [
-      { t_s: 0, height_m: 1.5, velocity_m_s: 0.3, omega_rad_s: 160 },
-      { t_s: 0.2, height_m: 1.6, velocity_m_s: null, omega_rad_s: 120 },
-      { t_s: 0.4, height_m: 1.55, velocity_m_s: -0.5, omega_rad_s: null },
-    ],
-  }];
+  const measured = [
+    {
+      name: 'filmed #1',
+      design,
+      snapshots: [
+        { t_s: 0, height_m: 1.5, velocity_m_s: 0.3, omega_rad_s: 160 },
+        { t_s: 0.2, height_m: 1.6, velocity_m_s: null, omega_rad_s: 120 },
+        { t_s: 0.4, height_m: 1.55, velocity_m_s: -0.5, omega_rad_s: null },
+      ],
+    },
+  ];
   const text = JSON.stringify(measuredFlightsFile(measured));
   const set = await b.readFlights(text);
-  assert.deepEqual(set.flights, [{ name: 'filmed #1', role: 'training', design_name: 'Classic two-blade', snapshots: 3 }]);
+  assert.deepEqual(set.flights, [
+    { name: 'filmed #1', role: 'training', design_name: 'Classic two-blade', snapshots: 3 },
+  ]);
   const fit = b.fitFlights(text, { centers: 1 });
   const [flight] = fit.flights;
   assert.deepEqual(Array.from(flight.measured.height_m), [1.5, 1.6, 1.55]);

@@ -16,9 +16,15 @@ function footprint(b) {
 }
 
 function assertFlat(before, after, what) {
-  assert.equal(after.heap, before.heap, `${what}: the wasm heap grew from ${before.heap} to ${after.heap} bytes`);
-  assert.ok(after.malloc - before.malloc <= kMallocSlack_bytes,
-    `${what}: malloc in use grew by ${after.malloc - before.malloc} bytes`);
+  assert.equal(
+    after.heap,
+    before.heap,
+    `${what}: the wasm heap grew from ${before.heap} to ${after.heap} bytes`,
+  );
+  assert.ok(
+    after.malloc - before.malloc <= kMallocSlack_bytes,
+    `${what}: malloc in use grew by ${after.malloc - before.malloc} bytes`,
+  );
   assert.equal(after.handles, before.handles, `${what}: Embind value handles leaked`);
 }
 
@@ -26,7 +32,7 @@ test(`${kCalls} short simulate calls leave memory flat`, async () => {
   const b = await bamboo();
   const design = exampleDesigns().find((d) => d.name === 'four-blade').text;
   const opts = { duration_s: 0.05 };
-  for (let i = 0; i < 100; ++i) b.simulate(design, opts);  // warm up: the allocator settles
+  for (let i = 0; i < 100; ++i) b.simulate(design, opts); // warm up: the allocator settles
   const before = footprint(b);
   let samples = 0;
   for (let i = 0; i < kCalls; ++i) samples += b.simulate(design, opts).t.length;

@@ -60,7 +60,13 @@ test('simulate returns owned typed arrays of matching lengths and the documented
     assert.ok(f[key] instanceof Float64Array, key);
     assert.equal(f[key].length, n, key);
   }
-  for (const [key, width] of [['position_m', 3], ['velocity_m_s', 3], ['omega_rad_s', 3], ['angular_momentum', 3], ['orientation', 4]]) {
+  for (const [key, width] of [
+    ['position_m', 3],
+    ['velocity_m_s', 3],
+    ['omega_rad_s', 3],
+    ['angular_momentum', 3],
+    ['orientation', 4],
+  ]) {
     assert.ok(f[key] instanceof Float64Array, key);
     assert.equal(f[key].length, width * n, key);
   }
@@ -94,7 +100,10 @@ test('simulate defaults are the paper launch and options change the flight', asy
   // free fall without air: h = h0 - g t^2 / 2 (FlightTest.FreeFallWithoutAerodynamics)
   const last = still.t.length - 1;
   const expected = 1.5 - 0.5 * 9.81 * still.t[last] ** 2;
-  assert.ok(Math.abs(still.height_m[last] - expected) < 1e-9, `free fall: ${still.height_m[last]} vs ${expected}`);
+  assert.ok(
+    Math.abs(still.height_m[last] - expected) < 1e-9,
+    `free fall: ${still.height_m[last]} vs ${expected}`,
+  );
   const slow = b.simulate(d, { omega_rad_s: 80 });
   assert.ok(Math.abs(slow.spin_rad_s[0] - 80) < 1e-9);
 });

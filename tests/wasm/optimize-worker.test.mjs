@@ -9,7 +9,7 @@ import { test } from 'node:test';
 import { createOptimizeHandler } from '../../web/worker/optimize-worker.mjs';
 import { bamboo, exampleDesigns } from './support.mjs';
 
-const kCenterTol_m = 0.0005;  // the optimised COM within 0.5 mm of the stick
+const kCenterTol_m = 0.0005; // the optimised COM within 0.5 mm of the stick
 const design = (name) => exampleDesigns().find((d) => d.name === name).text;
 
 async function optimiser() {
@@ -21,7 +21,10 @@ const notBuilt = 'the wasm module was built without wasm-bindings/optimize.cpp (
 // runs one message through the handler; resolves with every reply
 async function run(b, message) {
   const replies = [];
-  await createOptimizeHandler(async () => b, (reply) => replies.push(structuredClone(reply)))(message);
+  await createOptimizeHandler(
+    async () => b,
+    (reply) => replies.push(structuredClone(reply)),
+  )(message);
   return replies;
 }
 
@@ -45,7 +48,10 @@ test('a run posts progress, then done with an aligned design and both flights', 
   assert.ok(stages.has('translational alignment') && stages.has('flight goal'), [...stages].join());
   // the flight goal reports its best flight so far
   const flying = progress.filter((p) => p.stage === 'flight goal');
-  assert.ok(flying.every((p) => p.time_aloft_s > 0 && p.max_height_m > 0), JSON.stringify(flying[0]));
+  assert.ok(
+    flying.every((p) => p.time_aloft_s > 0 && p.max_height_m > 0),
+    JSON.stringify(flying[0]),
+  );
   assert.ok(progress.filter((p) => p.stage !== 'flight goal').every((p) => p.time_aloft_s === undefined));
 
   assert.equal(done.cancelled, false);
@@ -68,7 +74,9 @@ test('a run posts progress, then done with an aligned design and both flights', 
 test('the paper goal runs eq. 11-15, and a bad goal, preference or air is named', async (t) => {
   const b = await optimiser();
   if (!b) return t.skip(notBuilt);
-  const paper = (await run(b, { type: 'optimize', design: design('classic-two-blade'), goal: 'paper' })).at(-1);
+  const paper = (await run(b, { type: 'optimize', design: design('classic-two-blade'), goal: 'paper' })).at(
+    -1,
+  );
   assert.equal(paper.type, 'done', JSON.stringify(paper));
   assert.equal(paper.goal, 'paper');
   assert.equal(paper.stages[2].stage, 'spin and flight quality');
@@ -76,7 +84,11 @@ test('the paper goal runs eq. 11-15, and a bad goal, preference or air is named'
   assert.equal(badGoal.type, 'error');
   assert.match(badGoal.message, /goal: must be flight or paper/);
   for (const prefer of [3, Number.NaN, 'high']) {
-    const [bad] = await run(b, { type: 'optimize', design: design('classic-two-blade'), prefer_height: prefer });
+    const [bad] = await run(b, {
+      type: 'optimize',
+      design: design('classic-two-blade'),
+      prefer_height: prefer,
+    });
     assert.equal(bad.type, 'error', String(prefer));
     assert.match(bad.message, /prefer_height/);
   }
@@ -90,10 +102,13 @@ test('cancelling during the flight goal keeps the best design so far', async (t)
   if (!b) return t.skip(notBuilt);
   const cancel = new Int32Array(new SharedArrayBuffer(4));
   const replies = [];
-  await createOptimizeHandler(async () => b, (reply) => {
-    if (reply.type === 'progress' && reply.stage === 'flight goal') Atomics.store(cancel, 0, 1);
-    replies.push(structuredClone(reply));
-  })({ type: 'optimize', design: design('three-blade'), cancel });
+  await createOptimizeHandler(
+    async () => b,
+    (reply) => {
+      if (reply.type === 'progress' && reply.stage === 'flight goal') Atomics.store(cancel, 0, 1);
+      replies.push(structuredClone(reply));
+    },
+  )({ type: 'optimize', design: design('three-blade'), cancel });
   const done = replies.at(-1);
   assert.equal(done.type, 'done');
   assert.equal(done.cancelled, true);
@@ -105,7 +120,7 @@ test('a shared cancel flag stops the run with a valid best-so-far design', async
   const b = await optimiser();
   if (!b) return t.skip(notBuilt);
   const cancel = new Int32Array(new SharedArrayBuffer(4));
-  Atomics.store(cancel, 0, 1);  // cancelled before the first report
+  Atomics.store(cancel, 0, 1); // cancelled before the first report
   const replies = await run(b, { type: 'optimize', design: design('intermediate-axis'), cancel });
   const done = replies.at(-1);
   assert.equal(done.type, 'done');
@@ -134,10 +149,13 @@ test('a progress callback that throws cancels instead of unwinding through the w
   let posts = 0;
   const replies = [];
   // the first progress post throws (e.g. a closed port): the handler must report false, not throw
-  await createOptimizeHandler(async () => b, (reply) => {
-    if (reply.type === 'progress' && posts++ === 0) throw new Error('port closed');
-    replies.push(reply);
-  })({ type: 'optimize', design: design('four-blade') });
+  await createOptimizeHandler(
+    async () => b,
+    (reply) => {
+      if (reply.type === 'progress' && posts++ === 0) throw new Error('port closed');
+      replies.push(reply);
+    },
+  )({ type: 'optimize', design: design('four-blade') });
   const done = replies.at(-1);
   assert.equal(done.type, 'done');
   assert.equal(done.cancelled, true);

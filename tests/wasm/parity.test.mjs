@@ -21,11 +21,11 @@ import { test } from 'node:test';
 
 import { bamboo, cli, exampleDesigns, haveCli, maxAbsDiff, noCliReason } from './support.mjs';
 
-const kMassRelTol = 1e-9;      // relative to the quantity's largest entry
-const kAxisTol = 1e-9;         // 1 - |cos| between matching principal axes
-const kDegenerateRel = 1e-9;   // principal moments this close share an eigenspace
+const kMassRelTol = 1e-9; // relative to the quantity's largest entry
+const kAxisTol = 1e-9; // 1 - |cos| between matching principal axes
+const kDegenerateRel = 1e-9; // principal moments this close share an eigenspace
 const kHeightTol_m = 1e-6;
-const kSpinRelTol = 1e-6;      // relative to the launch spin
+const kSpinRelTol = 1e-6; // relative to the launch spin
 const kTiltTol_deg = 1e-6;
 // The intermediate-axis design flips over, exponentially unstable (a difference in its spin
 // grows tenfold every 20 ms: tests/core/flight_test.cpp, ConvergesInTimeStep), so a last-bit
@@ -33,7 +33,7 @@ const kTiltTol_deg = 1e-6;
 // 1e-5 deg (measured 9.9e-6 once its wake's gradient became quasi-steady and the flip sharper);
 // its height, position and spin still meet the tolerances above.
 const kTumblingTiltTol_deg = 1e-4;
-const kTimeTol_s = 1e-9;       // flight and failure times (interpolated within one step)
+const kTimeTol_s = 1e-9; // flight and failure times (interpolated within one step)
 
 function scale(values) {
   return Math.max(...values.flat().map(Math.abs), Number.MIN_VALUE);
@@ -52,75 +52,108 @@ function assertClose(actual, expected, relTol, what, reference = expected) {
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
 for (const design of exampleDesigns()) {
-  test(`${design.name}: mass properties match bamboo massprops`, { skip: !haveCli && noCliReason }, async () => {
-    const native = cli('massprops', design.path);
-    const wasm = (await bamboo()).massProperties(design.text);
-    assertClose(wasm.mass_kg, native.mass_kg, kMassRelTol, 'mass_kg');
-    assertClose(wasm.center_of_mass_m, native.center_of_mass_m, kMassRelTol, 'center_of_mass_m');
-    assertClose(wasm.inertia_kg_m2, native.inertia_kg_m2, kMassRelTol, 'inertia_kg_m2');
-    assertClose(wasm.principal_moments_kg_m2, native.principal_moments_kg_m2, kMassRelTol, 'principal_moments');
-    // zero for a balanced rotor, so measured against the centre of mass's distance from the origin
-    assertClose(wasm.com_to_stick_axis_m, native.com_to_stick_axis_m, kMassRelTol, 'com_to_stick_axis_m',
-      native.center_of_mass_m);
-    assert.equal(wasm.nearest_axis, native.stick_nearest_principal_axis, 'nearest_axis');
+  test(
+    `${design.name}: mass properties match bamboo massprops`,
+    { skip: !haveCli && noCliReason },
+    async () => {
+      const native = cli('massprops', design.path);
+      const wasm = (await bamboo()).massProperties(design.text);
+      assertClose(wasm.mass_kg, native.mass_kg, kMassRelTol, 'mass_kg');
+      assertClose(wasm.center_of_mass_m, native.center_of_mass_m, kMassRelTol, 'center_of_mass_m');
+      assertClose(wasm.inertia_kg_m2, native.inertia_kg_m2, kMassRelTol, 'inertia_kg_m2');
+      assertClose(
+        wasm.principal_moments_kg_m2,
+        native.principal_moments_kg_m2,
+        kMassRelTol,
+        'principal_moments',
+      );
+      // zero for a balanced rotor, so measured against the centre of mass's distance from the origin
+      assertClose(
+        wasm.com_to_stick_axis_m,
+        native.com_to_stick_axis_m,
+        kMassRelTol,
+        'com_to_stick_axis_m',
+        native.center_of_mass_m,
+      );
+      assert.equal(wasm.nearest_axis, native.stick_nearest_principal_axis, 'nearest_axis');
 
-    // each axis is a unit vector; an axis is defined up to sign, and within a degenerate
-    // pair of moments only the pair's plane is defined, so compare the axes that are unique
-    const m = native.principal_moments_kg_m2;
-    const top = scale(m);
-    for (let k = 0; k < 3; ++k) {
-      const axis = wasm.principal_axes[k];
-      assert.ok(Math.abs(dot(axis, axis) - 1) < 1e-12, `principal_axes[${k}] is not a unit vector`);
-      const shared = [0, 1, 2].some((j) => j !== k && Math.abs(m[j] - m[k]) <= kDegenerateRel * top);
-      if (shared) continue;
-      const cos = Math.abs(dot(axis, native.principal_axes[k]));
-      assert.ok(1 - cos <= kAxisTol, `principal_axes[${k}]: 1 - |cos| = ${1 - cos}`);
-    }
-  });
+      // each axis is a unit vector; an axis is defined up to sign, and within a degenerate
+      // pair of moments only the pair's plane is defined, so compare the axes that are unique
+      const m = native.principal_moments_kg_m2;
+      const top = scale(m);
+      for (let k = 0; k < 3; ++k) {
+        const axis = wasm.principal_axes[k];
+        assert.ok(Math.abs(dot(axis, axis) - 1) < 1e-12, `principal_axes[${k}] is not a unit vector`);
+        const shared = [0, 1, 2].some((j) => j !== k && Math.abs(m[j] - m[k]) <= kDegenerateRel * top);
+        if (shared) continue;
+        const cos = Math.abs(dot(axis, native.principal_axes[k]));
+        assert.ok(1 - cos <= kAxisTol, `principal_axes[${k}]: 1 - |cos| = ${1 - cos}`);
+      }
+    },
+  );
 
-  test(`${design.name}: default flight matches bamboo simulate`, { skip: !haveCli && noCliReason }, async () => {
-    const native = cli('simulate', design.path);
-    const wasm = (await bamboo()).simulate(design.text);
-    for (const key of ['failed', 'landed', 'end_reason']) assert.equal(wasm[key], native[key], key);
-    assert.ok(Math.abs(wasm.flight_time_s - native.flight_time_s) <= kTimeTol_s, 'flight_time_s');
-    assert.equal(wasm.failure_time_s === null, native.failure_time_s === null, 'failure_time_s null');
-    if (native.failed) assert.ok(Math.abs(wasm.failure_time_s - native.failure_time_s) <= kTimeTol_s, 'failure_time_s');
-    assert.ok(Math.abs(wasm.max_height_m - native.max_height_m) <= kHeightTol_m, 'max_height_m');
+  test(
+    `${design.name}: default flight matches bamboo simulate`,
+    { skip: !haveCli && noCliReason },
+    async () => {
+      const native = cli('simulate', design.path);
+      const wasm = (await bamboo()).simulate(design.text);
+      for (const key of ['failed', 'landed', 'end_reason']) assert.equal(wasm[key], native[key], key);
+      assert.ok(Math.abs(wasm.flight_time_s - native.flight_time_s) <= kTimeTol_s, 'flight_time_s');
+      assert.equal(wasm.failure_time_s === null, native.failure_time_s === null, 'failure_time_s null');
+      if (native.failed)
+        assert.ok(Math.abs(wasm.failure_time_s - native.failure_time_s) <= kTimeTol_s, 'failure_time_s');
+      assert.ok(Math.abs(wasm.max_height_m - native.max_height_m) <= kHeightTol_m, 'max_height_m');
 
-    const samples = native.trajectory;
-    assert.equal(wasm.t.length, samples.length, 'sample count');
-    const column = (key) => samples.map((s) => s[key]);
-    // samples fall on the interval grid; the last one, at the flight's end, is interpolated
-    assert.ok(maxAbsDiff(wasm.t, column('t')) <= kTimeTol_s, 'sample times');
-    const launchSpin = Math.abs(samples[0].spin_rad_s);
-    const worst = {
-      height_m: maxAbsDiff(wasm.height_m, column('height_m')),
-      position_m: maxAbsDiff(wasm.position_m, column('position_m').flat()),
-      spin: maxAbsDiff(wasm.spin_rad_s, column('spin_rad_s')) / launchSpin,
-      tilt_deg: maxAbsDiff(wasm.tilt_deg, column('tilt_deg')),
-    };
-    assert.ok(worst.height_m <= kHeightTol_m, `height differs by ${worst.height_m} m`);
-    assert.ok(worst.position_m <= kHeightTol_m, `position differs by ${worst.position_m} m`);
-    assert.ok(worst.spin <= kSpinRelTol, `spin differs by ${worst.spin} of the launch spin`);
-    const tiltTol = design.name === 'intermediate-axis' ? kTumblingTiltTol_deg : kTiltTol_deg;
-    assert.ok(worst.tilt_deg <= tiltTol, `tilt differs by ${worst.tilt_deg} deg`);
-  });
+      const samples = native.trajectory;
+      assert.equal(wasm.t.length, samples.length, 'sample count');
+      const column = (key) => samples.map((s) => s[key]);
+      // samples fall on the interval grid; the last one, at the flight's end, is interpolated
+      assert.ok(maxAbsDiff(wasm.t, column('t')) <= kTimeTol_s, 'sample times');
+      const launchSpin = Math.abs(samples[0].spin_rad_s);
+      const worst = {
+        height_m: maxAbsDiff(wasm.height_m, column('height_m')),
+        position_m: maxAbsDiff(wasm.position_m, column('position_m').flat()),
+        spin: maxAbsDiff(wasm.spin_rad_s, column('spin_rad_s')) / launchSpin,
+        tilt_deg: maxAbsDiff(wasm.tilt_deg, column('tilt_deg')),
+      };
+      assert.ok(worst.height_m <= kHeightTol_m, `height differs by ${worst.height_m} m`);
+      assert.ok(worst.position_m <= kHeightTol_m, `position differs by ${worst.position_m} m`);
+      assert.ok(worst.spin <= kSpinRelTol, `spin differs by ${worst.spin} of the launch spin`);
+      const tiltTol = design.name === 'intermediate-axis' ? kTumblingTiltTol_deg : kTiltTol_deg;
+      assert.ok(worst.tilt_deg <= tiltTol, `tilt differs by ${worst.tilt_deg} deg`);
+    },
+  );
 }
 
-test('forces and coefficients match bamboo forces / bamboo coefficients', { skip: !haveCli && noCliReason }, async () => {
-  const b = await bamboo();
-  const design = exampleDesigns().find((d) => d.name === 'four-blade');
-  const native = cli('forces', design.path, '--velocity', '0.1,-0.5,0.2', '--omega', '1,150,-2');
-  const wasm = b.forces(design.text, { velocity_m_s: [0.1, -0.5, 0.2], omega_rad_s: [1, 150, -2] });
-  assertClose(wasm.force_N, native.force_N, kMassRelTol, 'force_N');
-  assertClose(wasm.torque_N_m, native.torque_N_m, kMassRelTol, 'torque_N_m');
-  assert.equal(wasm.elements.length, native.elements.length, 'element count');
-  for (const key of ['r_inner_m', 'r_outer_m', 'area_m2', 'alpha_deg', 'reynolds', 'cd', 'cl']) {
-    assertClose(wasm.elements.map((e) => e[key]), native.elements.map((e) => e[key]), kMassRelTol, key);
-  }
-  for (const [alpha, re] of [[0, 1e3], [12.5, 8000], [-45, 2e4], [90, 3e4]]) {
-    const n = cli('coefficients', '--alpha-deg', String(alpha), '--reynolds', String(re));
-    const w = b.coefficients(alpha, re);
-    assertClose([w.cd, w.cl], [n.cd, n.cl], kMassRelTol, `coefficients(${alpha}, ${re})`);
-  }
-});
+test(
+  'forces and coefficients match bamboo forces / bamboo coefficients',
+  { skip: !haveCli && noCliReason },
+  async () => {
+    const b = await bamboo();
+    const design = exampleDesigns().find((d) => d.name === 'four-blade');
+    const native = cli('forces', design.path, '--velocity', '0.1,-0.5,0.2', '--omega', '1,150,-2');
+    const wasm = b.forces(design.text, { velocity_m_s: [0.1, -0.5, 0.2], omega_rad_s: [1, 150, -2] });
+    assertClose(wasm.force_N, native.force_N, kMassRelTol, 'force_N');
+    assertClose(wasm.torque_N_m, native.torque_N_m, kMassRelTol, 'torque_N_m');
+    assert.equal(wasm.elements.length, native.elements.length, 'element count');
+    for (const key of ['r_inner_m', 'r_outer_m', 'area_m2', 'alpha_deg', 'reynolds', 'cd', 'cl']) {
+      assertClose(
+        wasm.elements.map((e) => e[key]),
+        native.elements.map((e) => e[key]),
+        kMassRelTol,
+        key,
+      );
+    }
+    for (const [alpha, re] of [
+      [0, 1e3],
+      [12.5, 8000],
+      [-45, 2e4],
+      [90, 3e4],
+    ]) {
+      const n = cli('coefficients', '--alpha-deg', String(alpha), '--reynolds', String(re));
+      const w = b.coefficients(alpha, re);
+      assertClose([w.cd, w.cl], [n.cd, n.cl], kMassRelTol, `coefficients(${alpha}, ${re})`);
+    }
+  },
+);

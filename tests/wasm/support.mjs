@@ -26,7 +26,11 @@ export function exampleDesigns() {
   return readdirSync(dir)
     .filter((f) => f.endsWith('.bamboo.json'))
     .sort()
-    .map((f) => ({ name: f.replace('.bamboo.json', ''), path: dir + f, text: readFileSync(dir + f, 'utf8') }));
+    .map((f) => ({
+      name: f.replace('.bamboo.json', ''),
+      path: dir + f,
+      text: readFileSync(dir + f, 'utf8'),
+    }));
 }
 
 /** The malformed designs of data/designs/invalid/ with the field each must name (its README). */

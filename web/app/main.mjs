@@ -77,7 +77,11 @@ function mountCalibration({ bamboo, history, live }) {
   if (!bamboo) return { calibrate: null, measure: null };
   let measure = null;
   const calibrate = createCalibrate({
-    slot: $('slot-calibrate'), bamboo, messages, dataBase, onAeroChange: () => live.refresh(),
+    slot: $('slot-calibrate'),
+    bamboo,
+    messages,
+    dataBase,
+    onAeroChange: () => live.refresh(),
     onFit: (result) => measure.onFit(result),
   });
   measure = createMeasure({ before: $('slot-calibrate'), bamboo, history, messages, calibrate, dataBase });
@@ -87,7 +91,9 @@ function mountCalibration({ bamboo, history, live }) {
 // Share and (only under `npm run classroom`) Send to class, beside My designs
 function mountSharing(history) {
   createShare({ slot: $('slot-designs'), history, messages });
-  createClassSubmit({ slot: $('slot-designs'), history, messages }).catch((err) => messages.problem(messageOf(err)));
+  createClassSubmit({ slot: $('slot-designs'), history, messages }).catch((err) =>
+    messages.problem(messageOf(err)),
+  );
 }
 
 // the phone's Menu button, Help (touch users see no hover titles), the guided start and
@@ -95,7 +101,10 @@ function mountSharing(history) {
 function mountHelp(history, firstVisit) {
   createToolbarMenu(document.querySelector('.toolbar'));
   const guide = createGuide({
-    host: $('editor'), wings: () => history.current.wings.length, flyButton: $('animate'), firstVisit,
+    host: $('editor'),
+    wings: () => history.current.wings.length,
+    flyButton: $('animate'),
+    firstVisit,
   });
   createHelp($('slot-language'), { onGuide: () => guide.start() });
   createLanguageSwitch($('slot-language'));
@@ -108,7 +117,7 @@ function followLanguage({ fly, guide, launch, history, live }) {
     localize();
     document.title = t('app.title');
     fly.showPlaying();
-    messages.clear();  // a note in the old language would stay half-translated
+    messages.clear(); // a note in the old language would stay half-translated
     guide.update();
     launch.show(history.current);
     live.retell();
@@ -120,16 +129,29 @@ function followLanguage({ fly, guide, launch, history, live }) {
 // getters stay live (Object.assign would copy their values once)
 function expose(parts, view3d) {
   const { history, live } = parts;
-  Object.defineProperties(app, Object.getOwnPropertyDescriptors({
-    ...parts,
-    messages,
-    get design() { return history.current; },
-    get selected() { return history.selected; },
-    get view3d() { return view3d(); },
-    get lastResult() { return live.last?.result ?? null; },
-    get massProps() { return live.last?.mass ?? null; },
-    readyAt_ms: performance.now(),
-  }));
+  Object.defineProperties(
+    app,
+    Object.getOwnPropertyDescriptors({
+      ...parts,
+      messages,
+      get design() {
+        return history.current;
+      },
+      get selected() {
+        return history.selected;
+      },
+      get view3d() {
+        return view3d();
+      },
+      get lastResult() {
+        return live.last?.result ?? null;
+      },
+      get massProps() {
+        return live.last?.mass ?? null;
+      },
+      readyAt_ms: performance.now(),
+    }),
+  );
   app.ready = true;
 }
 
@@ -144,10 +166,13 @@ async function start() {
   // another entry of My designs (or a fresh one) replaces what is edited, with its own undo;
   // a rename of the one being edited is an ordinary edit
   const myDesigns = createMyDesigns({
-    slot: $('slot-designs'), bamboo, messages, newDesign,
+    slot: $('slot-designs'),
+    bamboo,
+    messages,
+    newDesign,
     parse: (textOrObject) => parseWith(bamboo, textOrObject),
     onOpen(design, { keepHistory = false } = {}) {
-      if (!editor) return false;  // the app is still starting
+      if (!editor) return false; // the app is still starting
       if (keepHistory) return commit(design);
       history.reset(design);
       editor.fit(design);
@@ -162,25 +187,55 @@ async function start() {
   const actions = {};
   editor = mountEditor({ history, commit, actions });
   const files = createFileOpening({ bamboo, history, commit, messages, editor, dataBase });
-  Object.assign(actions, bindActions(createActions({
-    history, commit, messages, editor, openFile: files.pickFile, openDesign: files.openDesign,
-  })));
+  Object.assign(
+    actions,
+    bindActions(
+      createActions({
+        history,
+        commit,
+        messages,
+        editor,
+        openFile: files.pickFile,
+        openDesign: files.openDesign,
+      }),
+    ),
+  );
   const edits = {
-    committed: () => history.committed, preview: (d) => history.preview(d), commit,
-    selected: () => history.selected, select: (index) => history.select(index),
+    committed: () => history.committed,
+    preview: (d) => history.preview(d),
+    commit,
+    selected: () => history.selected,
+    select: (index) => history.select(index),
   };
   const panel = createPanel(edits);
   // Materials: the wake (default) or the paper's still air; a change flies every flight again
   const air = createAirChoice($('material-controls'), () => live.refresh());
-  const optimize = createOptimize({ slot: $('slot-optimize'), bamboo, history, commit, messages, inflow: air.inflow });
+  const optimize = createOptimize({
+    slot: $('slot-optimize'),
+    bamboo,
+    history,
+    commit,
+    messages,
+    inflow: air.inflow,
+  });
   createExport({ slot: $('slot-export'), bamboo, history, messages });
   const live = createLive({
-    bamboo, graph: optimize.graph(graph), view3d, editor, panel, summary: $('flight-summary'),
-    verdict: createVerdict($('verdict')), inflow: air.inflow,
+    bamboo,
+    graph: optimize.graph(graph),
+    view3d,
+    editor,
+    panel,
+    summary: $('flight-summary'),
+    verdict: createVerdict($('verdict')),
+    inflow: air.inflow,
     state: () => ({ current: history.current, committed: history.committed, selected: history.selected }),
   });
   const { calibrate, measure } = mountCalibration({ bamboo, history, live });
-  const fly = createFlyButton($('animate'), { view3d: () => view3d, lastResult: () => live.last?.result, messages });
+  const fly = createFlyButton($('animate'), {
+    view3d: () => view3d,
+    lastResult: () => live.last?.result,
+    messages,
+  });
   const launch = createLaunchControl($('launch-slot'), edits);
   const guide = mountHelp(history, firstVisit);
 
@@ -198,7 +253,10 @@ async function start() {
   launch.show(history.current);
   live.updateNow();
 
-  expose({ history, live, editor, optimize, calibrate, measure, myDesigns, guide, actions: actions.byName }, () => view3d);
+  expose(
+    { history, live, editor, optimize, calibrate, measure, myDesigns, guide, actions: actions.byName },
+    () => view3d,
+  );
 
   view3dLoading.then(({ view3d: loaded, problem }) => {
     if (problem) app.problems.push(problem);

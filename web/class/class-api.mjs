@@ -11,7 +11,9 @@ export async function api(method, path, { token, teacherKey, body } = {}) {
   if (teacherKey) headers['x-teacher-key'] = teacherKey;
   if (body !== undefined) headers['content-type'] = 'application/json';
   const response = await fetch(new URL(path, apiBase), {
-    method, headers, body: body === undefined ? undefined : JSON.stringify(body),
+    method,
+    headers,
+    body: body === undefined ? undefined : JSON.stringify(body),
   });
   const type = response.headers.get('content-type') ?? '';
   const out = type.startsWith('application/json') ? await response.json() : await response.blob();

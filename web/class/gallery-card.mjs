@@ -9,11 +9,18 @@ export function galleryCard(entry, extra = []) {
   const card = el('li', { className: 'gallery-card' });
   card.dataset.id = entry.id;
   const info = el('div', { className: 'design-info' });
-  info.append(el('strong', { className: 'entry-name' }, entry.name),
+  info.append(
+    el('strong', { className: 'entry-name' }, entry.name),
     el('span', { className: 'entry-design' }, entry.design?.name ?? ''),
-    el('span', { className: 'entry-flight' }, t('classroom.flight', {
-      time: (entry.flight_time_s ?? 0).toFixed(2), climb: (entry.climb_m ?? 0).toFixed(2),
-    })));
+    el(
+      'span',
+      { className: 'entry-flight' },
+      t('classroom.flight', {
+        time: (entry.flight_time_s ?? 0).toFixed(2),
+        climb: (entry.climb_m ?? 0).toFixed(2),
+      }),
+    ),
+  );
   card.append(designThumbnail(entry.design, 72), info, ...extra);
   return card;
 }

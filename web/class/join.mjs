@@ -15,7 +15,13 @@ function showProblem(err) {
 }
 
 function joinForm() {
-  const code = el('input', { id: 'class-code', required: true, maxLength: 12, autocomplete: 'off', autocapitalize: 'characters' });
+  const code = el('input', {
+    id: 'class-code',
+    required: true,
+    maxLength: 12,
+    autocomplete: 'off',
+    autocapitalize: 'characters',
+  });
   const name = el('input', { id: 'class-name', required: true, maxLength: 30, autocomplete: 'off' });
   const form = el('form', { className: 'class-form' });
   const field = (label, input) => {
@@ -23,8 +29,11 @@ function joinForm() {
     wrap.append(el('span', {}, label), input);
     return wrap;
   };
-  form.append(field(t('classroom.code'), code), field(t('classroom.name'), name),
-    el('button', { type: 'submit', className: 'primary', id: 'class-join' }, t('classroom.join')));
+  form.append(
+    field(t('classroom.code'), code),
+    field(t('classroom.name'), name),
+    el('button', { type: 'submit', className: 'primary', id: 'class-join' }, t('classroom.join')),
+  );
   form.addEventListener('submit', async (event) => {
     event.preventDefault();
     problem.hidden = true;
@@ -59,12 +68,24 @@ async function gallery(member) {
 
 async function render() {
   const member = membership();
-  const parts = [el('h1', {}, t('classroom.joinTitle')), el('p', { className: 'class-privacy' }, t('classroom.privacy')), problem];
+  const parts = [
+    el('h1', {}, t('classroom.joinTitle')),
+    el('p', { className: 'class-privacy' }, t('classroom.privacy')),
+    problem,
+  ];
   if (!member) {
     parts.push(joinForm());
   } else {
-    const open = el('a', { href: '../index.html', className: 'button-link primary', id: 'open-designer' }, t('classroom.openDesigner'));
-    parts.push(el('p', { id: 'class-joined' }, t('classroom.joined', { name: member.name })), open, await gallery(member));
+    const open = el(
+      'a',
+      { href: '../index.html', className: 'button-link primary', id: 'open-designer' },
+      t('classroom.openDesigner'),
+    );
+    parts.push(
+      el('p', { id: 'class-joined' }, t('classroom.joined', { name: member.name })),
+      open,
+      await gallery(member),
+    );
   }
   page.replaceChildren(...parts);
 }

@@ -47,18 +47,29 @@ async function act(run) {
 }
 
 function card(entry, rank) {
-  const choose = el('input', { type: 'checkbox', className: 'entry-choose', checked: state.chosen.has(entry.id) });
+  const choose = el('input', {
+    type: 'checkbox',
+    className: 'entry-choose',
+    checked: state.chosen.has(entry.id),
+  });
   choose.setAttribute('aria-label', `${t('classroom.choose')}: ${entry.name}`);
   choose.addEventListener('change', () => {
     if (choose.checked) state.chosen.add(entry.id);
     else state.chosen.delete(entry.id);
     cutting.update(state.chosen.size);
   });
-  const hide = el('button', { type: 'button', className: 'entry-hide' }, t(entry.hidden ? 'classroom.show' : 'classroom.hide'));
-  hide.addEventListener('click', () => act(() => teacher('POST', `teacher/entries/${entry.id}/hidden`, { hidden: !entry.hidden })));
+  const hide = el(
+    'button',
+    { type: 'button', className: 'entry-hide' },
+    t(entry.hidden ? 'classroom.show' : 'classroom.hide'),
+  );
+  hide.addEventListener('click', () =>
+    act(() => teacher('POST', `teacher/entries/${entry.id}/hidden`, { hidden: !entry.hidden })),
+  );
   const remove = el('button', { type: 'button', className: 'entry-remove' }, t('classroom.remove'));
   remove.addEventListener('click', () => {
-    if (confirm(t('classroom.confirmRemove', { name: entry.name }))) act(() => teacher('DELETE', `teacher/entries/${entry.id}`));
+    if (confirm(t('classroom.confirmRemove', { name: entry.name })))
+      act(() => teacher('DELETE', `teacher/entries/${entry.id}`));
   });
   const actions = el('div', { className: 'entry-actions' });
   actions.append(hide, remove);
@@ -66,7 +77,9 @@ function card(entry, rank) {
   item.prepend(choose, el('span', { className: 'entry-rank' }, t('classroom.rank', { rank })));
   if (entry.hidden) {
     item.classList.add('hidden-entry');
-    item.querySelector('.design-info').append(el('span', { className: 'entry-note' }, t('classroom.hiddenNote')));
+    item
+      .querySelector('.design-info')
+      .append(el('span', { className: 'entry-note' }, t('classroom.hiddenNote')));
   }
   return item;
 }
@@ -74,7 +87,10 @@ function card(entry, rank) {
 function draw() {
   const sorted = [...state.entries].sort(sorts[state.sort]);
   list.replaceChildren(...sorted.map((entry, i) => card(entry, i + 1)));
-  count.textContent = t('classroom.entries', { count: state.entries.length, hidden: state.entries.filter((e) => e.hidden).length });
+  count.textContent = t('classroom.entries', {
+    count: state.entries.length,
+    hidden: state.entries.filter((e) => e.hidden).length,
+  });
   cutting.update(state.chosen.size);
 }
 
@@ -94,17 +110,26 @@ const cutting = createCuttingPanel({
 
 function tools() {
   const sort = el('select', { id: 'entry-sort' });
-  for (const key of Object.keys(sorts)) sort.append(new Option(t(`classroom.sort${key[0].toUpperCase()}${key.slice(1)}`), key));
-  sort.addEventListener('change', () => { state.sort = sort.value; draw(); });
+  for (const key of Object.keys(sorts))
+    sort.append(new Option(t(`classroom.sort${key[0].toUpperCase()}${key.slice(1)}`), key));
+  sort.addEventListener('change', () => {
+    state.sort = sort.value;
+    draw();
+  });
   const sortLabel = el('label', { className: 'select-label' });
   sortLabel.append(el('span', {}, t('classroom.sort')), sort);
   const exporter = el('button', { type: 'button', id: 'teacher-export' }, t('classroom.export'));
-  exporter.addEventListener('click', () => act(async () => {
-    const { body } = await teacher('GET', 'teacher/export');
-    download('class-designs.json', JSON.stringify(body, null, 1) + '\n');
-  }));
+  exporter.addEventListener('click', () =>
+    act(async () => {
+      const { body } = await teacher('GET', 'teacher/export');
+      download('class-designs.json', JSON.stringify(body, null, 1) + '\n');
+    }),
+  );
   const all = el('button', { type: 'button', id: 'choose-all' }, t('classroom.chooseAll'));
-  all.addEventListener('click', () => { for (const e of state.entries) if (!e.hidden) state.chosen.add(e.id); draw(); });
+  all.addEventListener('click', () => {
+    for (const e of state.entries) if (!e.hidden) state.chosen.add(e.id);
+    draw();
+  });
   const refresh = el('button', { type: 'button', id: 'teacher-refresh' }, t('classroom.refresh'));
   refresh.addEventListener('click', () => act(() => Promise.resolve()));
   const row = el('div', { className: 'teacher-tools' });

@@ -22,7 +22,8 @@ function designText(design) {
 }
 
 function flightsText(text) {
-  if (typeof text !== 'string') throw new TypeError('flights: expected the text of a *.flights.json or .csv file');
+  if (typeof text !== 'string')
+    throw new TypeError('flights: expected the text of a *.flights.json or .csv file');
   return text;
 }
 
@@ -38,7 +39,8 @@ function checkNumber(name, value, [min, max], { integer = false } = {}) {
 }
 
 function checkBool(name, value) {
-  if (typeof value !== 'boolean') throw new Error(`${name}: expected true or false, got ${JSON.stringify(value)}`);
+  if (typeof value !== 'boolean')
+    throw new Error(`${name}: expected true or false, got ${JSON.stringify(value)}`);
   return value;
 }
 
@@ -103,7 +105,9 @@ export class Bamboo {
   }
 
   /** The raw Emscripten module, for bindings added by other files (optimiser, fitting). */
-  get module() { return this.#module; }
+  get module() {
+    return this.#module;
+  }
 
   /** The normalized design (what write_design_json gives back); throws on invalid input. */
   parseDesign(textOrObject) {
@@ -129,12 +133,18 @@ export class Bamboo {
     const v = vector3('velocity_m_s', velocity_m_s, [0, 0, 0]);
     const w = vector3('omega_rad_s', omega_rad_s, [0, this.simulateDefaults.omega_rad_s, 0]);
     checkBool('inflow', inflow);
-    return unwrap(this.#session.forces(designText(design), ...v, ...w, this.#elementsPerWing(elements_per_wing), inflow));
+    return unwrap(
+      this.#session.forces(designText(design), ...v, ...w, this.#elementsPerWing(elements_per_wing), inflow),
+    );
   }
 
   #elementsPerWing(n) {
-    return checkNumber('elements_per_wing', n ?? this.simulateDefaults.elements_per_wing,
-      this.simulateLimits.elements_per_wing, { integer: true });
+    return checkNumber(
+      'elements_per_wing',
+      n ?? this.simulateDefaults.elements_per_wing,
+      this.simulateLimits.elements_per_wing,
+      { integer: true },
+    );
   }
 
   /** {cd, cl} of the session's coefficient model at alpha (degrees) and Reynolds number. */
@@ -232,7 +242,9 @@ export class Bamboo {
         return false;
       }
     };
-    return unwrap(this.#module.fitFlights(flightsText(text), checkBool('csv', csv), designs, centers, report));
+    return unwrap(
+      this.#module.fitFlights(flightsText(text), checkBool('csv', csv), designs, centers, report),
+    );
   }
 
   /** The wasm heap's current size in bytes (it grows, never shrinks). */

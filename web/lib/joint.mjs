@@ -23,7 +23,8 @@ function primitive(wasm, p, segments, made) {
   const { Manifold } = wasm;
   let local;
   if (p.shape === 'box') local = Manifold.cube(p.size_mm, true);
-  else if (p.shape === 'cylinder') local = Manifold.cylinder(p.height_mm, p.radius_mm, p.radius_mm, segments, true);
+  else if (p.shape === 'cylinder')
+    local = Manifold.cylinder(p.height_mm, p.radius_mm, p.radius_mm, segments, true);
   else throw new Error(`joint plan: ${p.id}: unknown shape '${p.shape}'`);
   made.push(local);
   const placed = local.transform(mat4(p.matrix));
@@ -85,15 +86,31 @@ export function toBinaryStl(mesh, name = 'bamboo-copter joint') {
   view.setUint32(80, n, true);
   let o = 84;
   for (let i = 0; i < n; i++) {
-    const a = 3 * t[3 * i], b = 3 * t[3 * i + 1], c = 3 * t[3 * i + 2];
-    const ux = v[b] - v[a], uy = v[b + 1] - v[a + 1], uz = v[b + 2] - v[a + 2];
-    const wx = v[c] - v[a], wy = v[c + 1] - v[a + 1], wz = v[c + 2] - v[a + 2];
-    let nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    const a = 3 * t[3 * i],
+      b = 3 * t[3 * i + 1],
+      c = 3 * t[3 * i + 2];
+    const ux = v[b] - v[a],
+      uy = v[b + 1] - v[a + 1],
+      uz = v[b + 2] - v[a + 2];
+    const wx = v[c] - v[a],
+      wy = v[c + 1] - v[a + 1],
+      wz = v[c + 2] - v[a + 2];
+    let nx = uy * wz - uz * wy,
+      ny = uz * wx - ux * wz,
+      nz = ux * wy - uy * wx;
     const len = Math.hypot(nx, ny, nz) || 1;
-    nx /= len; ny /= len; nz /= len;
-    for (const x of [nx, ny, nz]) { view.setFloat32(o, x, true); o += 4; }
+    nx /= len;
+    ny /= len;
+    nz /= len;
+    for (const x of [nx, ny, nz]) {
+      view.setFloat32(o, x, true);
+      o += 4;
+    }
     for (const idx of [a, b, c]) {
-      for (let k = 0; k < 3; k++) { view.setFloat32(o, v[idx + k], true); o += 4; }
+      for (let k = 0; k < 3; k++) {
+        view.setFloat32(o, v[idx + k], true);
+        o += 4;
+      }
     }
     view.setUint16(o, 0, true);
     o += 2;
@@ -121,7 +138,8 @@ function crc32(data) {
 // a zip archive of stored (uncompressed) files: [{name, data: Uint8Array}]
 function zipStored(files) {
   const enc = new TextEncoder();
-  const chunks = [], central = [];
+  const chunks = [],
+    central = [];
   let offset = 0;
   for (const f of files) {
     const name = enc.encode(f.name);
@@ -156,29 +174,37 @@ function zipStored(files) {
   const all = [...chunks, ...central, new Uint8Array(end.buffer)];
   const out = new Uint8Array(all.reduce((s, c) => s + c.length, 0));
   let o = 0;
-  for (const c of all) { out.set(c, o); o += c.length; }
+  for (const c of all) {
+    out.set(c, o);
+    o += c.length;
+  }
   return out;
 }
 
 /** 3MF (the 3D printing consortium's zip of XML), one object in millimetres. */
 export function to3mf(mesh, name = 'bamboo-copter joint') {
   const { positions: v, triangles: t } = mesh;
-  const esc = (s) => s.replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+  const esc = (s) =>
+    s.replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
   const parts = [];
   for (let i = 0; i < v.length; i += 3) parts.push(`<vertex x="${v[i]}" y="${v[i + 1]}" z="${v[i + 2]}"/>`);
   const verts = parts.join('');
   parts.length = 0;
-  for (let i = 0; i < t.length; i += 3) parts.push(`<triangle v1="${t[i]}" v2="${t[i + 1]}" v3="${t[i + 2]}"/>`);
-  const model = '<?xml version="1.0" encoding="UTF-8"?>\n' +
+  for (let i = 0; i < t.length; i += 3)
+    parts.push(`<triangle v1="${t[i]}" v2="${t[i + 1]}" v3="${t[i + 2]}"/>`);
+  const model =
+    '<?xml version="1.0" encoding="UTF-8"?>\n' +
     '<model unit="millimeter" xml:lang="en-US" xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02">' +
     `<metadata name="Title">${esc(name)}</metadata><resources><object id="1" type="model"><mesh>` +
     `<vertices>${verts}</vertices><triangles>${parts.join('')}</triangles></mesh></object></resources>` +
     '<build><item objectid="1"/></build></model>\n';
-  const types = '<?xml version="1.0" encoding="UTF-8"?>\n' +
+  const types =
+    '<?xml version="1.0" encoding="UTF-8"?>\n' +
     '<Types xmlns="http://schemas.openxmlformats.org/package/2006/content-types">' +
     '<Default Extension="rels" ContentType="application/vnd.openxmlformats-package.relationships+xml"/>' +
     '<Default Extension="model" ContentType="application/vnd.ms-package.3dmanufacturing-3dmodel+xml"/></Types>\n';
-  const rels = '<?xml version="1.0" encoding="UTF-8"?>\n' +
+  const rels =
+    '<?xml version="1.0" encoding="UTF-8"?>\n' +
     '<Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">' +
     '<Relationship Target="/3D/3dmodel.model" Id="rel0" ' +
     'Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"/></Relationships>\n';

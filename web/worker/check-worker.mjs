@@ -9,17 +9,22 @@ import { createMessageHandler, hostInWorker } from './worker-host.mjs';
 
 /// Handles one message with a loaded Bamboo API (`getBamboo` resolves it); posts replies.
 export function createCheckHandler(getBamboo, post) {
-  return createMessageHandler('check', {
-    check(message, bamboo) {
-      const reply = { type: 'checked', id: message.id, design: null, problem: '' };
-      try {
-        reply.design = bamboo.parseDesign(message.text);
-      } catch (err) {
-        reply.problem = err instanceof Error ? err.message : String(err);
-      }
-      post(reply);
+  return createMessageHandler(
+    'check',
+    {
+      check(message, bamboo) {
+        const reply = { type: 'checked', id: message.id, design: null, problem: '' };
+        try {
+          reply.design = bamboo.parseDesign(message.text);
+        } catch (err) {
+          reply.problem = err instanceof Error ? err.message : String(err);
+        }
+        post(reply);
+      },
     },
-  }, getBamboo, post);
+    getBamboo,
+    post,
+  );
 }
 
 hostInWorker('design check', createCheckHandler);

@@ -19,22 +19,25 @@
 // terminate() the worker, which keeps nothing, and start a fresh one for the next fit.
 import { createJobHandler, createProgressPoster, hostInWorker } from './worker-host.mjs';
 
-
-const kThrottle_ms = 50;  // at most one progress message per this many ms
+const kThrottle_ms = 50; // at most one progress message per this many ms
 
 /// Handles one message with a loaded Bamboo API (`getBamboo` resolves it); posts replies.
 export function createFitHandler(getBamboo, post) {
-  return createJobHandler({
-    type: 'fit',
-    what: 'fit',
-    run(message, bamboo) {
-      const cancel = message.cancel instanceof Int32Array ? message.cancel : null;
-      const progress = createProgressPoster(post, kThrottle_ms);
-      const onProgress = (p) => progress(p) && !(cancel && Atomics.load(cancel, 0) !== 0);
-      const { flights, csv, designs, centers } = message;
-      return bamboo.fitFlights(flights, { csv, designs, centers, onProgress });
+  return createJobHandler(
+    {
+      type: 'fit',
+      what: 'fit',
+      run(message, bamboo) {
+        const cancel = message.cancel instanceof Int32Array ? message.cancel : null;
+        const progress = createProgressPoster(post, kThrottle_ms);
+        const onProgress = (p) => progress(p) && !(cancel && Atomics.load(cancel, 0) !== 0);
+        const { flights, csv, designs, centers } = message;
+        return bamboo.fitFlights(flights, { csv, designs, centers, onProgress });
+      },
     },
-  }, getBamboo, post);
+    getBamboo,
+    post,
+  );
 }
 
 hostInWorker('fitting', createFitHandler);

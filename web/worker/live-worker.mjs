@@ -17,34 +17,41 @@ import { createMessageHandler, hostInWorker } from './worker-host.mjs';
 
 /// Handles one message with a loaded Bamboo API (`getBamboo` resolves it); posts replies.
 export function createLiveHandler(getBamboo, post) {
-  return createMessageHandler('live', {
-    aero(message, bamboo) {
-      try {
-        bamboo.setAero(message.json ?? null);
-      } catch (err) {
-        throw new Error(`the air model could not be used: ${err.message}`, { cause: err });
-      }
+  return createMessageHandler(
+    'live',
+    {
+      aero(message, bamboo) {
+        try {
+          bamboo.setAero(message.json ?? null);
+        } catch (err) {
+          throw new Error(`the air model could not be used: ${err.message}`, { cause: err });
+        }
+      },
+      flight(message, bamboo) {
+        const started = performance.now();
+        const reply = { type: 'flight', seq: message.seq, mass: null, result: null, problem: '' };
+        try {
+          reply.mass = bamboo.massProperties(message.design);
+          reply.result = bamboo.simulate(message.design, message.options ?? {});
+        } catch (err) {
+          reply.mass = null;
+          reply.problem = err instanceof Error ? err.message : String(err?.message ?? err);
+        }
+        reply.simulate_ms = performance.now() - started;
+        post(reply, transferables(reply.result));
+      },
     },
-    flight(message, bamboo) {
-      const started = performance.now();
-      const reply = { type: 'flight', seq: message.seq, mass: null, result: null, problem: '' };
-      try {
-        reply.mass = bamboo.massProperties(message.design);
-        reply.result = bamboo.simulate(message.design, message.options ?? {});
-      } catch (err) {
-        reply.mass = null;
-        reply.problem = err instanceof Error ? err.message : String(err?.message ?? err);
-      }
-      reply.simulate_ms = performance.now() - started;
-      post(reply, transferables(reply.result));
-    },
-  }, getBamboo, post);
+    getBamboo,
+    post,
+  );
 }
 
 // the result's typed arrays move to the page instead of being copied
 function transferables(result) {
   if (!result) return [];
-  return Object.values(result).filter((v) => ArrayBuffer.isView(v)).map((v) => v.buffer);
+  return Object.values(result)
+    .filter((v) => ArrayBuffer.isView(v))
+    .map((v) => v.buffer);
 }
 
 hostInWorker('live flight', createLiveHandler);

@@ -26,44 +26,54 @@
 // returns false, and the core returns its best design so far, marked cancelled.
 import { createJobHandler, createProgressPoster, hostInWorker } from './worker-host.mjs';
 
-
-const kThrottle_ms = 30;  // at most one progress message per this many ms (the last one always)
+const kThrottle_ms = 30; // at most one progress message per this many ms (the last one always)
 
 /// Handles one message with a loaded Bamboo API (`getBamboo` resolves it); posts replies.
 export function createOptimizeHandler(getBamboo, post) {
-  return createJobHandler({
-    type: 'optimize',
-    what: 'optimize',
-    run(message, bamboo) {
-      const designText = typeof message.design === 'string' ? message.design : JSON.stringify(message.design);
-      const aero = message.aero ?? '';
-      const aeroText = typeof aero === 'string' ? aero : JSON.stringify(aero);
-      const cancel = message.cancel instanceof Int32Array ? message.cancel : null;
-      const options = {};
-      if (message.goal !== undefined) options.goal = message.goal;
-      if (message.prefer_height !== undefined) options.prefer_height = message.prefer_height;
-      if (message.inflow !== undefined) options.inflow = message.inflow;
-      const progress = createProgressPoster(post, kThrottle_ms);
-      // the core checks this return value; it must never throw into the wasm call
-      const onProgress = (p) => {
-        const reply = { stage: p.stage, iteration: p.iteration, evaluations: p.evaluations, cost: p.cost,
-          fraction: p.fraction };
-        if (p.time_aloft_s !== undefined) Object.assign(reply, { time_aloft_s: p.time_aloft_s, max_height_m: p.max_height_m });
-        return progress(reply, p.fraction >= 0.95) && !(cancel && Atomics.load(cancel, 0) !== 0);
-      };
-      const r = bamboo.module.optimizeDesign(designText, aeroText, options, onProgress);
-      if (r && typeof r === 'object' && '__bamboo_error' in r) throw new Error(r.__bamboo_error);
-      return {
-        design: JSON.parse(r.design),
-        before: { cost: r.before, flight: r.flight_before },
-        after: { cost: r.after, flight: r.flight_after },
-        stages: r.stages,
-        cancelled: r.cancelled,
-        goal: r.goal,
-        flights_simulated: r.flights_simulated,
-      };
+  return createJobHandler(
+    {
+      type: 'optimize',
+      what: 'optimize',
+      run(message, bamboo) {
+        const designText =
+          typeof message.design === 'string' ? message.design : JSON.stringify(message.design);
+        const aero = message.aero ?? '';
+        const aeroText = typeof aero === 'string' ? aero : JSON.stringify(aero);
+        const cancel = message.cancel instanceof Int32Array ? message.cancel : null;
+        const options = {};
+        if (message.goal !== undefined) options.goal = message.goal;
+        if (message.prefer_height !== undefined) options.prefer_height = message.prefer_height;
+        if (message.inflow !== undefined) options.inflow = message.inflow;
+        const progress = createProgressPoster(post, kThrottle_ms);
+        // the core checks this return value; it must never throw into the wasm call
+        const onProgress = (p) => {
+          const reply = {
+            stage: p.stage,
+            iteration: p.iteration,
+            evaluations: p.evaluations,
+            cost: p.cost,
+            fraction: p.fraction,
+          };
+          if (p.time_aloft_s !== undefined)
+            Object.assign(reply, { time_aloft_s: p.time_aloft_s, max_height_m: p.max_height_m });
+          return progress(reply, p.fraction >= 0.95) && !(cancel && Atomics.load(cancel, 0) !== 0);
+        };
+        const r = bamboo.module.optimizeDesign(designText, aeroText, options, onProgress);
+        if (r && typeof r === 'object' && '__bamboo_error' in r) throw new Error(r.__bamboo_error);
+        return {
+          design: JSON.parse(r.design),
+          before: { cost: r.before, flight: r.flight_before },
+          after: { cost: r.after, flight: r.flight_after },
+          stages: r.stages,
+          cancelled: r.cancelled,
+          goal: r.goal,
+          flights_simulated: r.flights_simulated,
+        };
+      },
     },
-  }, getBamboo, post);
+    getBamboo,
+    post,
+  );
 }
 
 hostInWorker('optimiser', createOptimizeHandler);

@@ -5,10 +5,11 @@
 /// error names `what` ("the optimiser could not load the simulator: ...").
 export function bambooLoader(what) {
   let loading = null;
-  return () => (loading ??= Promise.all([import('../lib/bamboo.mjs'), import('../wasm/bamboo_wasm.mjs')])
-    .then(([{ createBamboo }, { default: factory }]) => createBamboo(factory))
-    .catch((err) => {
-      loading = null;
-      throw new Error(`${what} could not load the simulator: ${err.message}`);
-    }));
+  return () =>
+    (loading ??= Promise.all([import('../lib/bamboo.mjs'), import('../wasm/bamboo_wasm.mjs')])
+      .then(([{ createBamboo }, { default: factory }]) => createBamboo(factory))
+      .catch((err) => {
+        loading = null;
+        throw new Error(`${what} could not load the simulator: ${err.message}`);
+      }));
 }

@@ -33,7 +33,10 @@ export function createMessageHandler(what, handlers, getBamboo, post) {
   return async function handle(message) {
     const handler = Object.hasOwn(handlers, message?.type ?? '') ? handlers[message.type] : null;
     if (!handler) {
-      post({ type: 'error', message: `${what} worker: unknown message type ${JSON.stringify(message?.type)}` });
+      post({
+        type: 'error',
+        message: `${what} worker: unknown message type ${JSON.stringify(message?.type)}`,
+      });
       return;
     }
     try {
@@ -47,7 +50,9 @@ export function createMessageHandler(what, handlers, getBamboo, post) {
 /// A handler for the long jobs' messages of `type`: `run(message, bamboo)` returns the fields
 /// of the 'done' reply; anything it throws becomes an 'error' reply.
 export function createJobHandler({ type, what, run }, getBamboo, post) {
-  const handlers = { [type]: async (message, bamboo) => post({ type: 'done', ...await run(message, bamboo) }) };
+  const handlers = {
+    [type]: async (message, bamboo) => post({ type: 'done', ...(await run(message, bamboo)) }),
+  };
   return createMessageHandler(what, handlers, getBamboo, post);
 }
 
@@ -56,7 +61,9 @@ export function createJobHandler({ type, what, run }, getBamboo, post) {
 /// lands before the next flight); `post(reply, transfer)` moves the transferred buffers.
 export function hostInWorker(what, makeHandler) {
   if (typeof WorkerGlobalScope === 'undefined' || !(globalThis instanceof WorkerGlobalScope)) return;
-  const handle = makeHandler(bambooLoader(`the ${what}`), (reply, transfer = []) => globalThis.postMessage(reply, transfer));
+  const handle = makeHandler(bambooLoader(`the ${what}`), (reply, transfer = []) =>
+    globalThis.postMessage(reply, transfer),
+  );
   let queue = Promise.resolve();
   globalThis.addEventListener('message', (event) => {
     queue = queue.then(() => handle(event.data));

@@ -9,7 +9,8 @@
 //  - "rbf": the paper's Gaussian RBF, phi(r) = exp(-r^2), with ghost centres at -alpha that
 //    make c_d even and c_l odd, and the weighted distance
 //      r_k^2 = (alpha_weight_per_rad (alpha - alpha_k))^2 + (reynolds_weight (Re - Re_k))^2,
-//      c_d = sum_k cd_weight_k (phi(r_k) + phi(r_k')),  c_l = sum_k cl_weight_k (phi(r_k) - phi(r_k'))
+//      c_d = sum_k cd_weight_k (phi(r_k) + phi(r_k')),  c_l = sum_k cl_weight_k (phi(r_k) -
+//      phi(r_k'))
 //    where r_k' is the distance to the ghost centre (-alpha_k, Re_k); optionally the RBF is a
 //    correction added to a revolving-plate prior (rbf_on_plate; c_d kept >= 0).
 // Both are defined for alpha in [-pi/2, pi/2] (the simulator's signed angle of attack); any
@@ -40,16 +41,16 @@ struct AeroCoefficients {
 
 /// Parameters of the revolving flat-plate model.
 struct RevolvingPlateModel {
-  double cl_max = 1.7;         // peak lift coefficient, at 45 degrees
-  double cd_normal = 3.4;      // pressure drag at 90 degrees; = 2 cl_max keeps the force normal
-  double friction = 2.656;     // Blasius skin friction of both faces: c_f = friction / sqrt(Re)
+  double cl_max = 1.7;      // peak lift coefficient, at 45 degrees
+  double cd_normal = 3.4;   // pressure drag at 90 degrees; = 2 cl_max keeps the force normal
+  double friction = 2.656;  // Blasius skin friction of both faces: c_f = friction / sqrt(Re)
 };
 
 /// One RBF centre k (paper 5.1, 5.3): its position (alpha_k, Re_k) and its weights. Its ghost
 /// at (-alpha_k, Re_k) carries +cd_weight and -cl_weight implicitly; do not add it yourself.
 struct RbfCenter {
-  double alpha_rad = 0.0;   // in [-pi/2, pi/2]
-  double reynolds = 0.0;    // > 0
+  double alpha_rad = 0.0;  // in [-pi/2, pi/2]
+  double reynolds = 0.0;   // > 0
   double cd_weight = 0.0;
   double cl_weight = 0.0;
 };
@@ -72,8 +73,8 @@ struct AeroModel {
   /// "prior" field. False (older files): the RBF alone.
   bool rbf_on_plate = false;
   std::string name = "revolving flat plate (default)";
-  std::string source;            // citation or provenance text
-  double reynolds_min = 1.0e3;   // range the model is valid for; inputs are clamped to it
+  std::string source;           // citation or provenance text
+  double reynolds_min = 1.0e3;  // range the model is valid for; inputs are clamped to it
   double reynolds_max = 3.0e4;
 };
 
@@ -107,8 +108,8 @@ class CoefficientTable {
   };
   Slopes slopes(double alpha_rad, double reynolds) const;
   const AeroModel& model() const { return model_; }
-  int alpha_count() const { return alpha_count_; }        // nodes over [0, pi/2]
-  int reynolds_count() const { return reynolds_count_; }  // nodes over the clamp range
+  int alpha_count() const { return alpha_count_; }           // nodes over [0, pi/2]
+  int reynolds_count() const { return reynolds_count_; }     // nodes over the clamp range
   double error_estimate() const { return error_estimate_; }  // of c_d and c_l, from the build
 
  private:
@@ -124,8 +125,8 @@ class CoefficientTable {
   AeroModel model_;
   int alpha_count_ = 0;
   int reynolds_count_ = 0;
-  double alpha_step_inv_ = 0.0;     // nodes per radian
-  double alpha_last_ = 0.0;         // alpha_count_ - 1
+  double alpha_step_inv_ = 0.0;  // nodes per radian
+  double alpha_last_ = 0.0;      // alpha_count_ - 1
   double reynolds_min_ = 0.0;
   double reynolds_step_inv_ = 0.0;  // nodes per unit Re
   double reynolds_last_ = 0.0;      // reynolds_count_ - 1
@@ -171,8 +172,8 @@ inline CoefficientTable::Slopes CoefficientTable::slopes(double alpha_rad, doubl
   s.value = (*this)(alpha_rad, reynolds);
   // c_d is even in alpha and c_l odd: d|alpha|/d alpha = sign, and c_l carries the sign too
   const double da = alpha_step_inv_;
-  s.per_rad.cd = k.sign * da *
-                 ((1.0 - k.fr) * (c10[0].cd - c00[0].cd) + k.fr * (c10[1].cd - c00[1].cd));
+  s.per_rad.cd =
+      k.sign * da * ((1.0 - k.fr) * (c10[0].cd - c00[0].cd) + k.fr * (c10[1].cd - c00[1].cd));
   s.per_rad.cl = da * ((1.0 - k.fr) * (c10[0].cl - c00[0].cl) + k.fr * (c10[1].cl - c00[1].cl));
   const double dr = k.reynolds_inside ? reynolds_step_inv_ : 0.0;
   s.per_reynolds.cd =

@@ -45,9 +45,9 @@ struct Wing {
 /// How the copter is thrown: spun about the stick, tilted and released at rest (paper 3). The
 /// defaults are the paper's launch.
 struct LaunchSettings {
-  double spin_rad_s = 160.0;           // about the stick, + is the design's spin direction
-  double height_m = 1.5;               // of the centre of mass above the ground
-  double tilt_rad = deg_to_rad(5.0);   // of the stick from vertical
+  double spin_rad_s = 160.0;          // about the stick, + is the design's spin direction
+  double height_m = 1.5;              // of the centre of mass above the ground
+  double tilt_rad = deg_to_rad(5.0);  // of the stick from vertical
 };
 
 /// A whole copter. All wings share the height h on the stick (paper 4.2).
@@ -58,7 +58,7 @@ struct Design {
   double wing_height_m = 0.185;  // h, paper 4.2
   std::vector<Wing> wings;
   std::optional<LaunchSettings> launch;  // the file's optional "launch"; absent: the paper's
-  std::string extra_json = "{}";  // unknown top-level fields, kept on save
+  std::string extra_json = "{}";         // unknown top-level fields, kept on save
 };
 
 /// The orthonormal frame of a wing in the design frame.
@@ -74,7 +74,8 @@ struct WingFrame {
 WingFrame wing_frame(const Design& design, const Wing& wing);
 
 /// Design-frame position of a wing-local point given in metres (scale applied).
-Eigen::Vector3d wing_point(const WingFrame& frame, const Wing& wing, const Eigen::Vector2d& local_m);
+Eigen::Vector3d wing_point(const WingFrame& frame, const Wing& wing,
+                           const Eigen::Vector2d& local_m);
 
 /// Signed area of a closed polygon (positive when counter-clockwise).
 double signed_area(const std::vector<Eigen::Vector2d>& polygon);

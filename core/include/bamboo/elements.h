@@ -15,8 +15,8 @@ struct WingElement {
   int wing = 0;
   double r_inner_m = 0.0;  // radii in the wing plane, measured from the stick axis
   double r_outer_m = 0.0;
-  double area_m2 = 0.0;    // exact polygon-annulus intersection
-  double chord_m = 0.0;    // area / (r_outer - r_inner): the mean chord
+  double area_m2 = 0.0;  // exact polygon-annulus intersection
+  double chord_m = 0.0;  // area / (r_outer - r_inner): the mean chord
   Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d cp_forward_m = Eigen::Vector3d::Zero();   // quarter chord behind the +t edge
   Eigen::Vector3d cp_backward_m = Eigen::Vector3d::Zero();  // quarter chord behind the -t edge
@@ -26,7 +26,8 @@ struct WingElement {
 
 /// Cuts every wing into `per_wing` annuli of equal radial width from the axis to its tip.
 /// Empty annuli (a wing with a gap) are dropped.
-std::vector<WingElement> wing_elements(const Design& design, int per_wing = kDefaultElementsPerWing);
+std::vector<WingElement> wing_elements(const Design& design,
+                                       int per_wing = kDefaultElementsPerWing);
 
 /// Area of the intersection of a closed polygon with the disk of radius r about the origin,
 /// and its first moments (integral of x and y over it).

@@ -19,8 +19,8 @@ std::string export_wings_svg(const Design& design, const std::string& options_js
 /// coordinates are millimetres with y down; a pattern point p is printed at
 /// p - (x_mm, y_mm) + (page_x_mm, page_y_mm).
 struct SheetTile {
-  std::string name;       // "A1": row letter, column number; "" when the pattern shares page 1
-  std::size_t page = 0;   // index into BuildSheet::pages_svg
+  std::string name;      // "A1": row letter, column number; "" when the pattern shares page 1
+  std::size_t page = 0;  // index into BuildSheet::pages_svg
   double x_mm = 0.0, y_mm = 0.0, width_mm = 0.0, height_mm = 0.0;
   double page_x_mm = 0.0, page_y_mm = 0.0;
 };
@@ -30,11 +30,12 @@ struct SheetTile {
 /// by overlap_mm and carry alignment marks to tape them together.
 struct BuildSheet {
   double page_width_mm = 210.0, page_height_mm = 297.0;
-  double margin_mm = 10.0;    // nothing is printed nearer a page's edge
-  double overlap_mm = 10.0;   // the strip two neighbouring tiles both show
+  double margin_mm = 10.0;             // nothing is printed nearer a page's edge
+  double overlap_mm = 10.0;            // the strip two neighbouring tiles both show
   std::vector<std::string> pages_svg;  // one SVG document per page, page 1 first
   std::vector<SheetTile> tiles;
-  std::vector<std::vector<Eigen::Vector2d>> parts_mm;  // cut lines in pattern mm: wings, then gauges
+  std::vector<std::vector<Eigen::Vector2d>>
+      parts_mm;  // cut lines in pattern mm: wings, then gauges
 };
 
 /// Options: "paper" ("a4" | "letter"), "language" ("en" | "ja"), "material" (text).
@@ -50,14 +51,14 @@ std::string joint_plan_json(const Design& design, const std::string& options_jso
 /// there (tilted wings separate with radius); the wings SVG cuts each wing's root half a
 /// clearance beyond the floor, so the board's straight root edge seats against it.
 struct JointDimensions {
-  double bore_diameter_mm = 4.2;     // stick diameter + bore clearance
-  double hub_radius_mm = 3.3;        // bore radius + hub wall
-  double slot_floor_radius_mm = 3.3; // from the stick axis, the same for every slot
-  double root_cut_radius_mm = 3.4;   // wing roots are cut here: floor + clearance / 2
-  double slot_thickness_mm = 1.2;    // board thickness + slot clearance
-  double slot_clearance_mm = 0.2;    // also the gap at the slot's floor and chord ends
-  double slot_depth_mm = 6.0;        // how far the board goes into its socket
-  double socket_wall_mm = 0.8;       // wall around each slot (two 0.4 mm perimeters)
+  double bore_diameter_mm = 4.2;      // stick diameter + bore clearance
+  double hub_radius_mm = 3.3;         // bore radius + hub wall
+  double slot_floor_radius_mm = 3.3;  // from the stick axis, the same for every slot
+  double root_cut_radius_mm = 3.4;    // wing roots are cut here: floor + clearance / 2
+  double slot_thickness_mm = 1.2;     // board thickness + slot clearance
+  double slot_clearance_mm = 0.2;     // also the gap at the slot's floor and chord ends
+  double slot_depth_mm = 6.0;         // how far the board goes into its socket
+  double socket_wall_mm = 0.8;        // wall around each slot (two 0.4 mm perimeters)
 };
 JointDimensions joint_dimensions(const Design& design, const std::string& options_json = "{}");
 
@@ -72,11 +73,11 @@ struct NestPiece {
 
 /// The sheet and the rules of a nesting run (docs/classroom.md "The cutting job").
 struct NestSettings {
-  double sheet_width_mm = 210.0;   // A4 portrait by default
+  double sheet_width_mm = 210.0;  // A4 portrait by default
   double sheet_height_mm = 297.0;
-  double gap_mm = 3.0;             // least distance between two pieces: kerf plus a bridge
-  double margin_mm = 5.0;          // least distance from a piece to the sheet's edge
-  int rotations = 8;               // tried angles: 360 / rotations apart
+  double gap_mm = 3.0;     // least distance between two pieces: kerf plus a bridge
+  double margin_mm = 5.0;  // least distance from a piece to the sheet's edge
+  int rotations = 8;       // tried angles: 360 / rotations apart
 };
 
 /// Where one piece went: its sheet, the rotation about its own origin (counter-clockwise),

@@ -44,10 +44,10 @@ struct FitOptions {
   double alpha_weight_per_rad = 2.0;  // weighted distance of paper 5.1: 1/e at 29 degrees...
   double reynolds_weight = 0.5e-4;    // ...and at Re 2e4 apart (1e-4 left the held-out misfit
                                       // 3% higher and falling less steadily: tests/bench/fit_bench)
-  double weight_bound = 6.0;           // 0 <= cd_weight <= bound, |cl_weight| <= bound (COBYLA box)
-  double initial_step = 0.4;           // COBYLA's first trust radius on the weights
-  double tolerance = 1e-4;             // relative change of the objective that ends a stage
-  int evaluations_per_weight = 40;     // a stage's budget: this many per optimised weight...
+  double weight_bound = 6.0;          // 0 <= cd_weight <= bound, |cl_weight| <= bound (COBYLA box)
+  double initial_step = 0.4;          // COBYLA's first trust radius on the weights
+  double tolerance = 1e-4;            // relative change of the objective that ends a stage
+  int evaluations_per_weight = 40;    // a stage's budget: this many per optimised weight...
   int min_evaluations_per_stage = 60;  // ...but at least this many
   int threads = 0;  // flights run in parallel; 0 = all cores (1 in a single-threaded wasm build)
   // Beyond the paper, which fits c from zero: the RBF is fitted as a correction on top of a
@@ -97,7 +97,7 @@ double total_misfit(const std::vector<FlightMisfit>& misfits);
 /// One step of the greedy fit: the model with `centers` centres after COBYLA.
 struct FitStage {
   int centers = 0;
-  double training_misfit = 0.0;    // eq. 7 over the training flights
+  double training_misfit = 0.0;     // eq. 7 over the training flights
   double validation_misfit = -1.0;  // over the held-out flights, -1 when none were given
   int evaluations = 0;              // cost evaluations so far
   AeroModel model;
@@ -167,8 +167,9 @@ struct FlowSample {
   double reynolds = 0.0;
   double load_N = 0.0;  // 1/2 rho |v|^2 A: the element's force per unit coefficient
 };
-std::vector<FlowSample> snapshot_flow_samples(const RecordedFlight& flight, const FlightModel& model,
-                                              int snapshot, const CoefficientTable* wake_coefficients);
+std::vector<FlowSample> snapshot_flow_samples(const RecordedFlight& flight,
+                                              const FlightModel& model, int snapshot,
+                                              const CoefficientTable* wake_coefficients);
 
 // Synthetic flights (data/flights/README.md): simulate designs with a reference coefficient
 // model and add Gaussian measurement noise of the stated size.
@@ -179,11 +180,11 @@ struct SyntheticFlightPlan {
   FlightRole role = FlightRole::Training;
   std::string design_path;  // kept for provenance; the design is embedded in the output
   Design design;
-  double spin_rad_s = 160.0;      // launch spin about the stick
+  double spin_rad_s = 160.0;  // launch spin about the stick
   double tilt_rad = deg_to_rad(5.0);
   double height_m = 1.5;
-  double up_velocity_m_s = 0.0;   // thrown upward (hand launch of flat-winged copters)
-  std::vector<double> times_s;    // snapshot times since release; empty = chosen automatically
+  double up_velocity_m_s = 0.0;  // thrown upward (hand launch of flat-winged copters)
+  std::vector<double> times_s;   // snapshot times since release; empty = chosen automatically
 };
 
 struct SyntheticPlan {

@@ -27,14 +27,15 @@ struct FlightModel {
   std::vector<Eigen::Vector3d> hull_points_m;  // body frame: stick ends and wing corners
 };
 
-FlightModel make_flight_model(const Design& design, int elements_per_wing = kDefaultElementsPerWing);
+FlightModel make_flight_model(const Design& design,
+                              int elements_per_wing = kDefaultElementsPerWing);
 
 /// The initial state. World frame: +Y up, ground at y = 0.
 struct Launch {
   Eigen::Vector3d position_m = Eigen::Vector3d(0.0, 1.5, 0.0);  // centre of mass
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> world
-  Eigen::Vector3d omega_rad_s = Eigen::Vector3d(0.0, 160.0, 0.0);  // world frame
+  Eigen::Vector3d omega_rad_s = Eigen::Vector3d(0.0, 160.0, 0.0);   // world frame
   /// The wake's uniform state at the start (a flight continued from a sample; its gradient is
   /// quasi-steady); absent: in equilibrium with the launch state, as for a copter spun up
   /// before release.
@@ -61,7 +62,7 @@ struct SimulationSettings {
   double sample_interval_s = 0.01;  // trajectory output spacing; steps land on sample times
   bool aerodynamics = true;
   bool gravity = true;
-  bool inflow = true;               // the rotor's wake; false: the paper's still air
+  bool inflow = true;  // the rotor's wake; false: the paper's still air
   bool stop_at_ground = true;
   double valid_spin_fraction = 0.1;  // below this share of the launch spin the model is rough
 };
@@ -91,16 +92,15 @@ struct SimulationLimits {
 /// Throws InputError naming the field ("duration_s: must be within 0.001..600, got 1000").
 void validate(const SimulationSettings& settings);
 
-
 struct FlightSample {
   double t_s = 0.0;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // centre of mass, world
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d omega_rad_s = Eigen::Vector3d::Zero();  // world
+  Eigen::Vector3d omega_rad_s = Eigen::Vector3d::Zero();       // world
   Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();  // world, about the COM
-  double spin_rad_s = 0.0;  // omega along the stick
-  double tilt_rad = 0.0;    // stick from vertical
+  double spin_rad_s = 0.0;                                     // omega along the stick
+  double tilt_rad = 0.0;                                       // stick from vertical
   double kinetic_energy_J = 0.0;
   double inflow_m_s = 0.0;  // the wake's uniform inflow v0, down the stick
   double height_m() const { return position_m.y(); }
@@ -119,16 +119,16 @@ const char* name(ModelLimit limit);
 
 struct Flight {
   std::vector<FlightSample> samples;
-  bool failed = false;          // the stick tilted past 30 degrees while the model held
+  bool failed = false;  // the stick tilted past 30 degrees while the model held
   double failure_time_s = -1.0;
-  double flight_time_s = 0.0;   // until the flight ended: the time to the ground when landed
-  double max_height_m = 0.0;    // of the centre of mass
-  bool landed = false;          // the lowest point reached the ground
+  double flight_time_s = 0.0;  // until the flight ended: the time to the ground when landed
+  double max_height_m = 0.0;   // of the centre of mass
+  bool landed = false;         // the lowest point reached the ground
   EndReason end_reason = EndReason::TimeLimit;
   double model_valid_until_s = 0.0;  // <= flight_time_s; past it the model is rough
   ModelLimit model_limit = ModelLimit::None;
-  int steps = 0;                // accepted RK4 steps
-  int rejected_steps = 0;       // steps retried with a shorter step
+  int steps = 0;           // accepted RK4 steps
+  int rejected_steps = 0;  // steps retried with a shorter step
 };
 
 /// The loads `bamboo forces` reports: the copter at rest in the design frame (the body frame's

@@ -25,7 +25,8 @@ struct ElementSet {
   // leads along t when omega . (c x t) + v . t > 0, a test a mirrored copter spun the other
   // way answers the same
   Vectors centroid_cross_leading;
-  Eigen::Vector3d axis_to_com_m = Eigen::Vector3d::Zero();  // (x, 0, z) of the COM from the stick axis
+  Eigen::Vector3d axis_to_com_m =
+      Eigen::Vector3d::Zero();  // (x, 0, z) of the COM from the stick axis
 };
 
 /// Moves `elements` from the design frame into the body frame about `center_of_mass_m`.
@@ -54,9 +55,9 @@ struct AeroLoads {
 /// unused): F(g) = F(0) + force_per_gradient g, and so on. From the element loop's own
 /// derivatives, so the quasi-steady gradient (bamboo/inflow.h) costs no second pass.
 struct GradientResponse {
-  Eigen::Matrix3d force_per_gradient = Eigen::Matrix3d::Zero();           // N per m/s
-  Eigen::Matrix3d torque_per_gradient = Eigen::Matrix3d::Zero();          // N m per m/s
-  Eigen::Matrix3d thrust_moment_per_gradient = Eigen::Matrix3d::Zero();   // N m per m/s
+  Eigen::Matrix3d force_per_gradient = Eigen::Matrix3d::Zero();          // N per m/s
+  Eigen::Matrix3d torque_per_gradient = Eigen::Matrix3d::Zero();         // N m per m/s
+  Eigen::Matrix3d thrust_moment_per_gradient = Eigen::Matrix3d::Zero();  // N m per m/s
 };
 
 /// What one element sees and feels, for reports and tests.
@@ -78,8 +79,8 @@ double angle_of_attack_rad(double normal_speed, double tangential_speed);
 /// it receives one entry per element; when `response` is given it receives the loads'
 /// first-order change with the inflow's gradient.
 AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& coefficients,
-                            const Eigen::Vector3d& velocity_m_s,
-                            const Eigen::Vector3d& omega_rad_s, const BodyInflow& inflow = {},
+                            const Eigen::Vector3d& velocity_m_s, const Eigen::Vector3d& omega_rad_s,
+                            const BodyInflow& inflow = {},
                             std::vector<ElementState>* states = nullptr,
                             GradientResponse* response = nullptr);
 

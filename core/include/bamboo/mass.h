@@ -9,11 +9,11 @@ namespace bamboo {
 
 struct MassProperties {
   double mass_kg = 0.0;
-  Eigen::Vector3d center_of_mass_m = Eigen::Vector3d::Zero();  // design frame
-  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();     // about the COM, design axes
+  Eigen::Vector3d center_of_mass_m = Eigen::Vector3d::Zero();         // design frame
+  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();            // about the COM, design axes
   Eigen::Vector3d principal_moments_kg_m2 = Eigen::Vector3d::Zero();  // I_a >= I_b >= I_c
   Eigen::Matrix3d principal_axes = Eigen::Matrix3d::Identity();       // columns, same order
-  double com_to_stick_axis_m = 0.0;  // C_center, paper 6.1.1
+  double com_to_stick_axis_m = 0.0;                                   // C_center, paper 6.1.1
 };
 
 /// Exact polygon integrals over each wing and the stick cylinder.

@@ -41,13 +41,13 @@ struct OptimizeWeights {
 /// What keeps an optimised design buildable. Each range is widened to include the user's
 /// own value, so the starting design is always inside.
 struct OptimizeBounds {
-  double scale_min = 0.5, scale_max = 1.5;                       // s^j (1: as drawn)
+  double scale_min = 0.5, scale_max = 1.5;  // s^j (1: as drawn)
   // l / l_orig: wide, because 6.1.2 may need a much longer or shorter stick
   double stick_ratio_min = 0.5, stick_ratio_max = 5.0;
-  double stick_length_min_m = 0.05, stick_length_max_m = 0.40;   // absolute l
-  double mounting_angle_min_rad = deg_to_rad(2.0);               // Theta^j
+  double stick_length_min_m = 0.05, stick_length_max_m = 0.40;  // absolute l
+  double mounting_angle_min_rad = deg_to_rad(2.0);              // Theta^j
   double mounting_angle_max_rad = deg_to_rad(45.0);
-  double joint_radius_m = 0.006;     // wings may meet only inside the joint's hub
+  double joint_radius_m = 0.006;  // wings may meet only inside the joint's hub
   double mounting_direction_change_max_rad = deg_to_rad(90.0);  // |Phi^j - Phi^j_orig|
   double wing_end_margin_m = 0.005;  // wing height kept this far from either stick end (6.1.2)
 };
@@ -73,31 +73,31 @@ const char* search_name(FlightSearch search);
 
 /// The flight goal (optimize/flight_goal.cpp explains the cost and why it is smooth).
 struct FlightGoalSettings {
-  double prefer_height = 0.5;     // 0: longest time aloft, 1: highest climb (the app's slider)
-  double time_unit_s = 1.0;       // these two are worth the same to the cost
+  double prefer_height = 0.5;  // 0: longest time aloft, 1: highest climb (the app's slider)
+  double time_unit_s = 1.0;    // these two are worth the same to the cost
   double climb_unit_m = 0.25;
   double tilt_penalty_start_rad = deg_to_rad(20.0);  // the smooth tilt penalty starts here...
-  double tilt_penalty_at_failure = 4.0;               // ...and is this much at 30 degrees
-  double center_unit_m = 1e-4;    // balance kept: COM this far from the stick costs 1
+  double tilt_penalty_at_failure = 4.0;              // ...and is this much at 30 degrees
+  double center_unit_m = 1e-4;  // balance kept: COM this far from the stick costs 1
   // a design that flies changes little: at most this far from the stage's start (a design
   // that fails may move anywhere within the buildable bounds)
   double mounting_angle_change_max_rad = deg_to_rad(10.0);
   double mounting_direction_change_max_rad = deg_to_rad(20.0);
-  double stick_change_max = 0.25;           // share of the stick length
-  double scale_change_max = 0.25;           // share of every wing's scale, all together
-  double wing_height_ratio_change_max = 0.1;  // h / l
+  double stick_change_max = 0.25;               // share of the stick length
+  double scale_change_max = 0.25;               // share of every wing's scale, all together
+  double wing_height_ratio_change_max = 0.1;    // h / l
   double axis_tolerance_rad = deg_to_rad(0.5);  // stick to the spin axis, or the start's if more
   FlightSearch search = FlightSearch::kBobyqa;
   // two searches: a wide one on coarse flights, then a close one on the goal's own flight
   // from the coarse best (the flight's accuracy is the second's; the first only finds where)
-  int coarse_evaluations = 90;    // simulated flights of the coarse search (0: none)
-  int max_evaluations = 30;       // simulated flights of the search on the goal's own flight
-  double fixed_step_s = 0.005;    // every flight of that search takes this step, never another
-  double coarse_step_s = 0.01;    // the coarse search's flights: this fixed step...
+  int coarse_evaluations = 90;        // simulated flights of the coarse search (0: none)
+  int max_evaluations = 30;           // simulated flights of the search on the goal's own flight
+  double fixed_step_s = 0.005;        // every flight of that search takes this step, never another
+  double coarse_step_s = 0.01;        // the coarse search's flights: this fixed step...
   int coarse_elements_per_wing = 10;  // ...and this many elements per wing
-  double coarse_first_step = 2.0; // first trust-region radius of each search, scaled variables
+  double coarse_first_step = 2.0;     // first trust-region radius of each search, scaled variables
   double first_step = 0.5;
-  double descent_difference_step = 1e-3;  // kDescent only: in the scaled variables
+  double descent_difference_step = 1e-3;      // kDescent only: in the scaled variables
   bool inflow = SimulationSettings{}.inflow;  // the rotor's wake; false: the paper's still air
 };
 
@@ -112,13 +112,13 @@ struct OptimizeSettings {
   int elements_per_wing = kDefaultElementsPerWing;
   int translational_max_evaluations = 1500;  // COBYLA budget over all restarts, 6.1.1
   int translational_restarts = 6;            // COBYLA runs, each from the best so far
-  int angular_max_nodes = 4000;             // breadth-first search budget, 6.1.2
-  double angular_step_m = 0.005;            // grid step of l and h, 6.1.2
-  double angular_moment_margin = 0.1;       // 6.1.2 target: I_a >= 1.1 I_b, or I_b >= 1.1 I_c
-  int descent_max_iterations = 60;          // gradient descent, 6.2
-  double descent_difference_step = 1e-5;    // central differences, in the scaled variables
-  double descent_tolerance = 1e-9;          // stop when a step gains less than this
-  SimulationSettings check_flight;          // the final check (the design's launch)
+  int angular_max_nodes = 4000;              // breadth-first search budget, 6.1.2
+  double angular_step_m = 0.005;             // grid step of l and h, 6.1.2
+  double angular_moment_margin = 0.1;        // 6.1.2 target: I_a >= 1.1 I_b, or I_b >= 1.1 I_c
+  int descent_max_iterations = 60;           // gradient descent, 6.2
+  double descent_difference_step = 1e-5;     // central differences, in the scaled variables
+  double descent_tolerance = 1e-9;           // stop when a step gains less than this
+  SimulationSettings check_flight;           // the final check (the design's launch)
 };
 
 /// One linear and angular velocity sample s = {v, omega} of eq. 15, in the body frame, and
@@ -167,7 +167,7 @@ struct StageRecord {
   std::string stage;
   std::vector<double> costs;  // costs[0] is the stage's starting cost
   int evaluations = 0;
-  bool changed = false;       // the stage changed the design
+  bool changed = false;  // the stage changed the design
 };
 
 /// Summary of one simulated flight (paper 3, the red X).
@@ -182,12 +182,12 @@ FlightSummary summarize(const Flight& flight);
 
 /// One flight as the flight goal sees it.
 struct FlightOutcome {
-  double time_aloft_s = 0.0;   // launch to touchdown (or the time limit)
-  double climb_m = 0.0;        // peak height of the centre of mass above the launch
+  double time_aloft_s = 0.0;  // launch to touchdown (or the time limit)
+  double climb_m = 0.0;       // peak height of the centre of mass above the launch
   double max_height_m = 0.0;
-  double max_tilt_rad = 0.0;   // the stick's largest tilt from vertical while the model holds
-  bool failed = false;         // tilted past 30 degrees while the model holds
-  double center_m = 0.0;       // centre of mass to the stick axis
+  double max_tilt_rad = 0.0;  // the stick's largest tilt from vertical while the model holds
+  bool failed = false;        // tilted past 30 degrees while the model holds
+  double center_m = 0.0;      // centre of mass to the stick axis
 };
 
 /// The goal's view of a flight already simulated (`model` is the design's, `launch` its start).
@@ -196,7 +196,8 @@ FlightOutcome outcome_of(const Flight& flight, const FlightModel& model, const L
 /// The flight the goal scores: the design's launch (the file's own, else the paper's), to the
 /// ground with the fixed step of `goal`.
 FlightOutcome fly_for_goal(const Design& design, const CoefficientTable& table,
-                           const FlightGoalSettings& goal, int elements_per_wing = kDefaultElementsPerWing);
+                           const FlightGoalSettings& goal,
+                           int elements_per_wing = kDefaultElementsPerWing);
 
 /// The flight goal's cost (lower is better) of `flight`; with a `reference`, flying worse than
 /// it in time aloft or climb is penalised (none when the user's design fails).
@@ -204,12 +205,12 @@ double flight_goal_cost(const FlightOutcome& flight, const std::optional<FlightO
                         const FlightGoalSettings& goal);
 
 struct OptimizeResult {
-  Design design;                    // the improved design (validate_design passes)
+  Design design;  // the improved design (validate_design passes)
   CostTerms before, after;
   std::vector<StageRecord> stages;
   Flight flight_before, flight_after;  // the final check, the user's design's launch
   OptimizeGoal goal = OptimizeGoal::kFlight;
-  int flights_simulated = 0;           // by the goal's search and the final check
+  int flights_simulated = 0;  // by the goal's search and the final check
   bool cancelled = false;
 };
 
@@ -229,22 +230,22 @@ Design align_translation(const Design& design, const OptimizeSettings& settings,
 /// 6.1.2: breadth-first search over (l, h) until the stick is nearest the largest or the
 /// smallest principal axis, clear of I_b by angular_moment_margin. Unchanged when the stick
 /// is not nearest the intermediate axis to begin with.
-Design align_angular(const Design& design, const OptimizeSettings& settings,
-                     ProgressSink& progress, StageRecord& record, bool* cancelled);
+Design align_angular(const Design& design, const OptimizeSettings& settings, ProgressSink& progress,
+                     StageRecord& record, bool* cancelled);
 
 /// 6.2: gradient descent on C_total over l, Phi^j, Theta^j with h/l fixed; l_orig of
 /// C'_preserve is the stage's starting length (after 6.1.2), the bounds are `original`'s.
-Design optimize_quality(const Design& design, const Design& original,
-                        const CoefficientTable& table, const OptimizeSettings& settings,
-                        ProgressSink& progress, StageRecord& record, bool* cancelled);
+Design optimize_quality(const Design& design, const Design& original, const CoefficientTable& table,
+                        const OptimizeSettings& settings, ProgressSink& progress,
+                        StageRecord& record, bool* cancelled);
 
 /// The flight goal: min of flight_goal_cost over l, h / l, one scale for all wings, Phi^j and
 /// Theta^j within the trust box of `settings.flight_goal` (none when `original` fails) and the
 /// buildable bounds of `original`, with the balance and the spin axis of 6.1 kept; a result
 /// never flies worse in time aloft or climb than the user's design, when that flies.
 Design optimize_flight(const Design& design, const Design& original, const CoefficientTable& table,
-                       const OptimizeSettings& settings, ProgressSink& progress, StageRecord& record,
-                       bool* cancelled);
+                       const OptimizeSettings& settings, ProgressSink& progress,
+                       StageRecord& record, bool* cancelled);
 
 /// The bounds check shared by the stages: true when `design` is buildable under `bounds`
 /// relative to the user's `original` (ranges, wing clearance, wing height on the stick).

@@ -7,11 +7,11 @@ namespace bamboo {
 
 /// What long work reports as it goes.
 struct Progress {
-  std::string stage;       // e.g. "translational alignment", "centre 3 of 8"
-  int iteration = 0;       // within the stage
-  int evaluations = 0;     // cost evaluations so far, all stages
-  double cost = 0.0;       // best cost so far in this stage
-  double fraction = 0.0;   // overall progress estimate in [0, 1]
+  std::string stage;      // e.g. "translational alignment", "centre 3 of 8"
+  int iteration = 0;      // within the stage
+  int evaluations = 0;    // cost evaluations so far, all stages
+  double cost = 0.0;      // best cost so far in this stage
+  double fraction = 0.0;  // overall progress estimate in [0, 1]
   // the optimiser's flight goal: its best flight so far (has_flight false elsewhere)
   bool has_flight = false;
   double time_aloft_s = 0.0;

@@ -72,7 +72,8 @@ Extent extent_of(const std::vector<Eigen::Vector2d>& polygon) {
   return e;
 }
 
-std::vector<Eigen::Vector2d> clip_below_x(const std::vector<Eigen::Vector2d>& polygon, double x_cut) {
+std::vector<Eigen::Vector2d> clip_below_x(const std::vector<Eigen::Vector2d>& polygon,
+                                          double x_cut) {
   std::vector<Eigen::Vector2d> out;
   const std::size_t n = polygon.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -109,11 +110,21 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // control characters are not allowed in XML 1.0 text
         if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') out += c;
@@ -142,7 +153,7 @@ LabelBox fit_label(const std::vector<Eigen::Vector2d>& piece, std::size_t longes
                    double max_font_mm, double min_font_mm, double x_from_mm) {
   const Extent e = extent_of(piece);
   constexpr int kSamples = 200;
-  constexpr double kCharWidth = 0.62;   // of the font size, generous for sans-serif
+  constexpr double kCharWidth = 0.62;  // of the font size, generous for sans-serif
   constexpr double kLines = 2.0, kLineGap = 1.25, kInset = 0.6;  // mm inset from the cut
   // the vertical interval inside the piece at x (the widest one if the outline is concave)
   auto column = [&](double x, double& lo, double& hi) {
@@ -151,7 +162,8 @@ LabelBox fit_label(const std::vector<Eigen::Vector2d>& piece, std::size_t longes
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector2d& a = piece[i];
       const Eigen::Vector2d& b = piece[(i + 1) % n];
-      if ((a.x() <= x) != (b.x() <= x)) ys.push_back(a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y()));
+      if ((a.x() <= x) != (b.x() <= x))
+        ys.push_back(a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y()));
     }
     std::sort(ys.begin(), ys.end());
     lo = hi = 0.0;

@@ -21,14 +21,14 @@ namespace {
 using Json = nlohmann::ordered_json;
 using fab::num;
 
-constexpr double kMinHubHeight_mm = 6.0;       // bore length that keeps the stick straight
-constexpr double kFlangeHeight_mm = 3.0;       // the launch-pad flange under the hub
-constexpr double kThrough_mm = 1.0;            // cutters poke out this far: no coplanar faces
-constexpr double kUnder_mm = 0.3;              // hub below the lowest socket corner: no edge
-                                               // of a socket touches the bottom face
-constexpr int kLaunchPadHoles = 3;             // paper Fig. 6
-constexpr double kFloorStep_mm = 0.25;         // search step for the slot floor radius
-constexpr double kMaxFloorShift_mm = 12.0;     // beyond this the wings are simply too close
+constexpr double kMinHubHeight_mm = 6.0;    // bore length that keeps the stick straight
+constexpr double kFlangeHeight_mm = 3.0;    // the launch-pad flange under the hub
+constexpr double kThrough_mm = 1.0;         // cutters poke out this far: no coplanar faces
+constexpr double kUnder_mm = 0.3;           // hub below the lowest socket corner: no edge
+                                            // of a socket touches the bottom face
+constexpr int kLaunchPadHoles = 3;          // paper Fig. 6
+constexpr double kFloorStep_mm = 0.25;      // search step for the slot floor radius
+constexpr double kMaxFloorShift_mm = 12.0;  // beyond this the wings are simply too close
 
 // An oriented box: centre, axes (columns) and half sizes, all in design-frame millimetres.
 struct Box {
@@ -108,8 +108,8 @@ Json box_json(const std::string& id, const PrintFrame& pf, const Box& b) {
 }
 
 // a cylinder along the stick axis direction, centred at `center_mm` (design frame)
-Json cylinder_json(const std::string& id, const PrintFrame& pf, double radius_mm,
-                   double height_mm, const Eigen::Vector3d& center_mm) {
+Json cylinder_json(const std::string& id, const PrintFrame& pf, double radius_mm, double height_mm,
+                   const Eigen::Vector3d& center_mm) {
   Eigen::Matrix3d along_y;  // local z -> design Y
   along_y << 1, 0, 0, 0, 0, 1, 0, -1, 0;
   Json j;
@@ -149,7 +149,8 @@ WingSlots wing_slots(const Design& design, const JointDimensions& dim) {
     const WingFrame f = wing_frame(design, wing);
     const double half_t = 0.5 * dim.slot_thickness_mm;
     const double wall = dim.socket_wall_mm;
-    ws.slots.push_back(wing_box(f, floor, x_out + kThrough_mm, chord.y_min - c2, chord.y_max + c2, half_t));
+    ws.slots.push_back(
+        wing_box(f, floor, x_out + kThrough_mm, chord.y_min - c2, chord.y_max + c2, half_t));
     // the socket always spans y = 0 so that it overlaps the hub
     ws.sockets.push_back(wing_box(f, bore_r, x_out, std::min(chord.y_min, 0.0) - c2 - wall,
                                   std::max(chord.y_max, 0.0) + c2 + wall, half_t + wall));
@@ -167,8 +168,9 @@ std::string slot_clash(const Design& design, const WingSlots& ws) {
   for (std::size_t i = 0; i < ws.checks.size(); ++i) {
     for (std::size_t j = i + 1; j < ws.checks.size(); ++j) {
       if (!boxes_overlap(ws.checks[i], ws.checks[j])) continue;
-      return wing_name(i) + " and " + wing_name(j) + ": their slots in the joint would intersect (" +
-             fab::mounting_label(design.wings[i]) + " and " + fab::mounting_label(design.wings[j]) +
+      return wing_name(i) + " and " + wing_name(j) +
+             ": their slots in the joint would intersect (" + fab::mounting_label(design.wings[i]) +
+             " and " + fab::mounting_label(design.wings[j]) +
              "); move the wings further apart around the stick, give them different mounting "
              "angles, or narrow their roots";
     }
@@ -278,13 +280,14 @@ std::string joint_plan_json(const Design& design, const std::string& options_jso
   if (holes) {
     // the flange reaches into the hub by kUnder_mm so that their faces do not coincide
     const double flange_mid = pf.bottom_y_mm + 0.5 * (kFlangeHeight_mm + kUnder_mm);
-    add.push_back(cylinder_json("flange", pf, flange_r, kFlangeHeight_mm + kUnder_mm, {0, flange_mid, 0}));
+    add.push_back(
+        cylinder_json("flange", pf, flange_r, kFlangeHeight_mm + kUnder_mm, {0, flange_mid, 0}));
     for (int k = 0; k < kLaunchPadHoles; ++k) {
       const double a = deg_to_rad(90.0 + 360.0 * k / kLaunchPadHoles);
-      subtract.push_back(cylinder_json(
-          "launch-pad-hole-" + std::to_string(k + 1), pf, 0.5 * hole_d,
-          kFlangeHeight_mm + 2 * kThrough_mm,
-          {hole_circle_r * std::cos(a), flange_mid, -hole_circle_r * std::sin(a)}));
+      subtract.push_back(
+          cylinder_json("launch-pad-hole-" + std::to_string(k + 1), pf, 0.5 * hole_d,
+                        kFlangeHeight_mm + 2 * kThrough_mm,
+                        {hole_circle_r * std::cos(a), flange_mid, -hole_circle_r * std::sin(a)}));
     }
   }
 
@@ -302,7 +305,8 @@ std::string joint_plan_json(const Design& design, const std::string& options_jso
     w["chordwise"] = vec(pf.rotation * f.chordwise, 9);
     w["normal"] = vec(pf.rotation * f.normal, 9);
     w["slot_floor_radius_mm"] = std::stod(num(floor, 6));
-    w["slot_chord_mm"] = {std::stod(num(chords[j].y_min - c2, 6)), std::stod(num(chords[j].y_max + c2, 6))};
+    w["slot_chord_mm"] = {std::stod(num(chords[j].y_min - c2, 6)),
+                          std::stod(num(chords[j].y_max + c2, 6))};
     wings.push_back(w);
   }
 
@@ -339,10 +343,11 @@ std::string joint_plan_json(const Design& design, const std::string& options_jso
   plan["wings"] = wings;
   plan["print"] = {
       {"orientation", "standing on its flat bottom face, stick axis vertical, as exported"},
-      {"supports", "none inside the slots or the bore (the bore is vertical, each slot's seat "
-                   "faces up); socket undersides and slot ceilings overhang at 90 degrees minus "
-                   "the mounting angle: if your printer droops there, use supports touching the "
-                   "build plate only"},
+      {"supports",
+       "none inside the slots or the bore (the bore is vertical, each slot's seat "
+       "faces up); socket undersides and slot ceilings overhang at 90 degrees minus "
+       "the mounting angle: if your printer droops there, use supports touching the "
+       "build plate only"},
       {"material", "PLA or ABS, 0.2 mm layers, 100% infill (the part is mostly walls)"}};
   return plan.dump();
 }

@@ -45,7 +45,8 @@ std::string piece_path(const std::vector<Eigen::Vector2d>& piece, double left, d
 }
 
 std::string piece_label(const std::vector<Eigen::Vector2d>& piece, const LabelBox& label,
-                        double left, double top, const std::string& line1, const std::string& line2) {
+                        double left, double top, const std::string& line1,
+                        const std::string& line2) {
   const Extent e = extent_of(piece);
   double x = 0.0, first_baseline = 0.0, font = label.font_mm;
   if (label.fits) {
@@ -82,7 +83,8 @@ double text_width_mm(const std::string& text, double font_mm) {
     const std::size_t n = utf8_length(static_cast<unsigned char>(text[i]));
     // three-byte characters from U+2E80 on (kana, kanji, full-width forms) are a whole em
     const bool wide = n >= 3 && static_cast<unsigned char>(text[i]) >= 0xE2 &&
-                      !(static_cast<unsigned char>(text[i]) == 0xE2 && static_cast<unsigned char>(text[i + 1]) < 0xBA);
+                      !(static_cast<unsigned char>(text[i]) == 0xE2 &&
+                        static_cast<unsigned char>(text[i + 1]) < 0xBA);
     em += n == 1 ? kLatin : wide ? kWide : kOther;
   }
   return em * font_mm;

@@ -42,7 +42,8 @@ struct Extent {
 Extent extent_of(const std::vector<Eigen::Vector2d>& polygon);
 
 /// The part of `polygon` with x >= x_cut (Sutherland-Hodgman against one half-plane).
-std::vector<Eigen::Vector2d> clip_below_x(const std::vector<Eigen::Vector2d>& polygon, double x_cut);
+std::vector<Eigen::Vector2d> clip_below_x(const std::vector<Eigen::Vector2d>& polygon,
+                                          double x_cut);
 
 /// Lowest and highest y of `polygon` over the strip x_from <= x <= x_to.
 Extent strip_extent(const std::vector<Eigen::Vector2d>& polygon, double x_from, double x_to);
@@ -87,7 +88,8 @@ std::string piece_path(const std::vector<Eigen::Vector2d>& piece, double left, d
 /// Two lines of text inside a piece placed like piece_path (or under it when `label` does not
 /// fit), as SVG <text> elements without a fill (the caller's group gives the colour).
 std::string piece_label(const std::vector<Eigen::Vector2d>& piece, const LabelBox& label,
-                        double left, double top, const std::string& line1, const std::string& line2);
+                        double left, double top, const std::string& line1,
+                        const std::string& line2);
 
 /// The width of `text` (UTF-8) in a sans-serif font of `font_mm`, estimated generously: Latin
 /// letters half an em and a little more, Japanese characters a whole em.

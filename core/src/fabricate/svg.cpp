@@ -45,24 +45,26 @@ std::string export_wings_svg(const Design& design, const std::string& options_js
     const Wing& wing = design.wings[j];
     pieces.push_back(cut_outline_mm(wing, dim.root_cut_radius_mm));
     if (pieces.back().size() < 3) {
-      throw InputError("wings[" + std::to_string(j) + "].outline_mm: nothing is left of the wing "
-                       "beyond the joint's slot floor at " + num(dim.root_cut_radius_mm, 1) + " mm");
+      throw InputError("wings[" + std::to_string(j) +
+                       "].outline_mm: nothing is left of the wing "
+                       "beyond the joint's slot floor at " +
+                       num(dim.root_cut_radius_mm, 1) + " mm");
     }
     line1.push_back(design.name.substr(0, 28) + " \u00b7 wing " + std::to_string(j + 1) + " of " +
                     std::to_string(n) + " \u00b7 TOP FACE");
     line2.push_back(fab::mounting_label(wing) + " \u00b7 leading edge \u2191");
     const std::size_t chars = std::max(line1.back().size(), line2.back().size());
     const fab::Extent e = fab::extent_of(pieces.back());
-    labels.push_back(fab::fit_label(pieces.back(), chars, 3.0, 1.2,
-                                    e.x_min + dim.slot_depth_mm + 1.0));
+    labels.push_back(
+        fab::fit_label(pieces.back(), chars, 3.0, 1.2, e.x_min + dim.slot_depth_mm + 1.0));
     items.push_back({e.width(), e.height() + (labels.back().fits ? 0.0 : kLabelStrip_mm)});
   }
 
   // the notes: material, stick, joint, conventions
   const std::vector<std::string> info = {
       design.name + ": wings to laser-cut",
-      "Material: " + num(thickness_mm, 2) + " mm " + material + ", " + std::to_string(n) +
-          " wing" + (n == 1 ? "" : "s") + ", engraved face up = top face",
+      "Material: " + num(thickness_mm, 2) + " mm " + material + ", " + std::to_string(n) + " wing" +
+          (n == 1 ? "" : "s") + ", engraved face up = top face",
       "Stick: cut a " + num(1000.0 * design.stick.diameter_m, 2) + " mm dowel to " +
           num(1000.0 * design.stick.length_m, 1) + " mm; wings at " +
           num(1000.0 * design.wing_height_m, 1) + " mm from its bottom end",
@@ -87,7 +89,8 @@ std::string export_wings_svg(const Design& design, const std::string& options_js
     const fab::Item& it = items[j];
     const double cut_area = std::abs(signed_area(pieces[j]));
     const Wing& wing = design.wings[j];
-    const double design_area = 1e6 * wing.scale * wing.scale * std::abs(signed_area(wing.outline_m));
+    const double design_area =
+        1e6 * wing.scale * wing.scale * std::abs(signed_area(wing.outline_m));
     cut << "<path id=\"wing-" << j + 1 << "\" data-wing=\"" << j << "\" data-area-mm2=\""
         << num(cut_area, 3) << "\" data-design-area-mm2=\"" << num(design_area, 3)
         << "\" data-root-cut-mm=\"" << num(dim.root_cut_radius_mm, 4) << "\" d=\""
@@ -115,8 +118,8 @@ std::string export_wings_svg(const Design& design, const std::string& options_js
       << "<title>" << fab::xml_escape(design.name) << ": wing patterns</title>\n"
       << "<desc>Units: mm, 1 user unit = 1 mm. Cut: red #FF0000 hairline (0.01 mm) paths. "
          "Engrave: black #000000 filled text, on the top face of each wing. Material: "
-      << num(thickness_mm, 2) << " mm " << fab::xml_escape(material)
-      << ". Wing roots are cut at " << num(dim.root_cut_radius_mm, 3)
+      << num(thickness_mm, 2) << " mm " << fab::xml_escape(material) << ". Wing roots are cut at "
+      << num(dim.root_cut_radius_mm, 3)
       << " mm from the stick axis to seat on the joint's slot floors. If your laser software "
          "ignores text, convert it to paths first.</desc>\n"
       << "<g id=\"cut\" fill=\"none\" stroke=\"#FF0000\" stroke-width=\"0.01\">\n"

@@ -16,7 +16,8 @@ namespace {
 
 constexpr double kCrossArm_mm = 3.0;
 constexpr double kEps_mm = 1e-9;
-constexpr double kMaxTiles = 40;  // pages of wings a class would print and tape (a 1 m wing takes 6)
+constexpr double kMaxTiles =
+    40;  // pages of wings a class would print and tape (a 1 m wing takes 6)
 
 // the leftmost start at or after `at` where [start, start + size] lies on one tile of step
 // `step` and length `length` (unchanged when the piece is longer than a tile)
@@ -35,7 +36,8 @@ double tiles_across(double used, double step, double length) {
 std::string tile_name(int row, int column) {
   // rows A..Z, then AA, AB ...
   const auto letter = [](int k) { return std::string(1, static_cast<char>('A' + k)); };
-  return (row < 26 ? letter(row) : letter(row / 26 - 1) + letter(row % 26)) + std::to_string(column + 1);
+  return (row < 26 ? letter(row) : letter(row / 26 - 1) + letter(row % 26)) +
+         std::to_string(column + 1);
 }
 
 std::string cross(double x, double y) {
@@ -93,8 +95,9 @@ std::vector<SheetTile> tiles_for(const std::vector<Item>& items, const TileGrid&
   const double grid_tiles = tiles_across(used_w, grid.step_x(), grid.tile_width_mm) *
                             tiles_across(used_h, grid.step_y(), grid.tile_height_mm);
   if (grid_tiles > kMaxTiles) {
-    throw InputError("wings: at 1:1 they would need up to " + num(grid_tiles, 0) + " pages (at most " +
-                     num(kMaxTiles, 0) + "); make them smaller, or use the laser-cut SVG");
+    throw InputError("wings: at 1:1 they would need up to " + num(grid_tiles, 0) +
+                     " pages (at most " + num(kMaxTiles, 0) +
+                     "); make them smaller, or use the laser-cut SVG");
   }
   const int columns = static_cast<int>(tiles_across(used_w, grid.step_x(), grid.tile_width_mm));
   const int rows = static_cast<int>(tiles_across(used_h, grid.step_y(), grid.tile_height_mm));

@@ -57,8 +57,8 @@ DataRange data_range(const ReplaySet& set) {
   for (std::size_t f = 0; f < set.flights().size(); ++f) {
     const RecordedFlight& flight = set.flights()[f];
     for (std::size_t i = 0; i < flight.snapshots.size(); ++i) {
-      for (const FlowSample& s :
-           snapshot_flow_samples(flight, set.model_of(f), static_cast<int>(i), set.wake_coefficients())) {
+      for (const FlowSample& s : snapshot_flow_samples(flight, set.model_of(f), static_cast<int>(i),
+                                                       set.wake_coefficients())) {
         range.mean_alpha_rad += s.alpha_rad;
         range.mean_reynolds += s.reynolds;
         range.reynolds_min = std::min(range.reynolds_min, s.reynolds);

@@ -15,7 +15,7 @@
 namespace bamboo {
 namespace {
 
-constexpr double kSpinless_rad_s = 1e-9;  // below this the stick is taken as vertical
+constexpr double kSpinless_rad_s = 1e-9;   // below this the stick is taken as vertical
 constexpr double kSegmentEndTol_s = 1e-9;  // a segment that ends earlier stopped (diverged)
 
 }  // namespace
@@ -54,13 +54,16 @@ ReplayedFlight replay_flight(const RecordedFlight& flight, const FlightModel& mo
   ReplayedFlight out;
   out.snapshots.push_back(flight.snapshots.front());
   Launch state = launch_from_snapshot(flight.snapshots.front());
-  out.tilt_rad.push_back(std::acos(std::clamp((state.orientation * Eigen::Vector3d::UnitY()).y(), -1.0, 1.0)));
+  out.tilt_rad.push_back(
+      std::acos(std::clamp((state.orientation * Eigen::Vector3d::UnitY()).y(), -1.0, 1.0)));
   for (std::size_t i = 1; i < flight.snapshots.size(); ++i) {
     sim.duration_s = flight.snapshots[i].t_s - flight.snapshots[i - 1].t_s;
     sim.sample_interval_s = sim.duration_s;
     const Flight segment = simulate(model, coefficients, state, sim);
     const FlightSample& end = segment.samples.back();
-    if (segment.end_reason == EndReason::Diverged || std::abs(end.t_s - sim.duration_s) > kSegmentEndTol_s) break;
+    if (segment.end_reason == EndReason::Diverged ||
+        std::abs(end.t_s - sim.duration_s) > kSegmentEndTol_s)
+      break;
     state.position_m = end.position_m;
     state.velocity_m_s = end.velocity_m_s;
     state.orientation = end.orientation;
@@ -88,7 +91,8 @@ double snapshot_misfit(const FlightSnapshot& simulated, const FlightSnapshot& re
     if (recorded.velocity_known[i]) linear += dv * dv;
     if (recorded.omega_known[i]) angular += dw * dw;
   }
-  return weights.height_per_m2 * dh * dh + weights.linear_per_m2_s2 * linear + weights.angular_s2 * angular;
+  return weights.height_per_m2 * dh * dh + weights.linear_per_m2_s2 * linear +
+         weights.angular_s2 * angular;
 }
 
 std::vector<FlightMisfit> flight_misfits(const std::vector<RecordedFlight>& flights,
@@ -103,8 +107,9 @@ double total_misfit(const std::vector<FlightMisfit>& misfits) {
   return sum;
 }
 
-std::vector<FlowSample> snapshot_flow_samples(const RecordedFlight& flight, const FlightModel& model,
-                                              int snapshot, const CoefficientTable* wake_coefficients) {
+std::vector<FlowSample> snapshot_flow_samples(const RecordedFlight& flight,
+                                              const FlightModel& model, int snapshot,
+                                              const CoefficientTable* wake_coefficients) {
   const FlightSnapshot& s = flight.snapshots.at(static_cast<std::size_t>(snapshot));
   const Launch state = launch_from_snapshot(s);
   const Eigen::Matrix3d to_body = state.orientation.toRotationMatrix().transpose();
@@ -112,9 +117,9 @@ std::vector<FlowSample> snapshot_flow_samples(const RecordedFlight& flight, cons
   AeroModel none;
   none.kind = AeroModel::Kind::Rbf;
   const Eigen::Vector3d v = to_body * state.velocity_m_s, w = to_body * state.omega_rad_s;
-  const BodyInflow wake = wake_coefficients
-                              ? equilibrium_inflow(model.elements, model.disk, *wake_coefficients, v, w)
-                              : BodyInflow{};
+  const BodyInflow wake =
+      wake_coefficients ? equilibrium_inflow(model.elements, model.disk, *wake_coefficients, v, w)
+                        : BodyInflow{};
   std::vector<ElementState> states;
   aerodynamic_loads(model.elements, CoefficientTable(none), v, w, wake, &states);
   std::vector<FlowSample> out;
@@ -122,8 +127,10 @@ std::vector<FlowSample> snapshot_flow_samples(const RecordedFlight& flight, cons
     const ElementState& e = states[i];
     if (e.reynolds <= 0.0) continue;  // no air on this element
     // |v| back from Re = rho |v| chord / mu
-    const double speed = e.reynolds * kAirViscosity_Pa_s / (kAirDensity_kg_m3 * model.elements.chord_m[i]);
-    out.push_back({e.alpha_rad, e.reynolds, 0.5 * kAirDensity_kg_m3 * speed * speed * model.elements.area_m2[i]});
+    const double speed =
+        e.reynolds * kAirViscosity_Pa_s / (kAirDensity_kg_m3 * model.elements.chord_m[i]);
+    out.push_back({e.alpha_rad, e.reynolds,
+                   0.5 * kAirDensity_kg_m3 * speed * speed * model.elements.area_m2[i]});
   }
   return out;
 }

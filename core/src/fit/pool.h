@@ -26,8 +26,8 @@ class FlightPool {
   void run(std::size_t count, const std::function<void(std::size_t)>& job);
 
  private:
-  void work();          // worker loop
-  void take_jobs();     // claims indices until none are left
+  void work();       // worker loop
+  void take_jobs();  // claims indices until none are left
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;

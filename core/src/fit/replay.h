@@ -23,7 +23,9 @@ class ReplaySet {
   const FlightModel& model_of(std::size_t flight) const { return models_[model_index_[flight]]; }
   /// The coefficients that set the wake for the snapshots' flow samples (the prior's), or null
   /// when the fit flies the paper's model without a wake.
-  const CoefficientTable* wake_coefficients() const { return wake_table_ ? &*wake_table_ : nullptr; }
+  const CoefficientTable* wake_coefficients() const {
+    return wake_table_ ? &*wake_table_ : nullptr;
+  }
 
  private:
   const std::vector<RecordedFlight>& flights_;

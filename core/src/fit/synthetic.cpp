@@ -1,7 +1,8 @@
 // Synthetic recorded flights (data/flights/README.md): each planned launch is simulated with a
 // reference coefficient model and sampled at three moments, as the paper's cameras would
 // (paper 5.2), with Gaussian measurement noise of a stated size added to every value:
-//   h_rec = h(t) + N(0, sigma_h^2),  v_rec = v(t) + N(0, sigma_v^2 I),  w_rec = w(t) + N(0, sigma_w^2 I)
+//   h_rec = h(t) + N(0, sigma_h^2),  v_rec = v(t) + N(0, sigma_v^2 I),  w_rec = w(t) + N(0,
+//   sigma_w^2 I)
 // Snapshot times fall on the 30 fps side camera's frames. Without given times: t1 = release,
 // t3 the last frame before 80% of the reference flight's time aloft (at most 2.5 s), t2 the
 // frame half way. The random numbers come from std::mt19937_64 and our own Box-Muller
@@ -33,7 +34,7 @@ const Json& member(const Json& object, const std::string& key, const std::string
 }
 
 constexpr const char* kPlanFormat = "bamboo-copter-synthetic-plan";
-constexpr double kAloftShare = 0.8;     // t3 before this share of the time aloft
+constexpr double kAloftShare = 0.8;  // t3 before this share of the time aloft
 constexpr double kMaxLastSnapshot_s = 2.5;
 // recorded values are rounded far below the noise, like numbers read off a video
 constexpr double kHeightResolution_m = 1e-4;
@@ -102,7 +103,9 @@ std::vector<double> automatic_times(const SyntheticPlan& plan, const SyntheticFl
   const Flight flight = simulate(model, table, launch, sim);
   const double frame = plan.frame_interval_s;
   // only where the quasi-steady model holds: filmed while it spins, as in paper 5.2
-  const double last = frame * std::floor(std::min(kAloftShare * flight.model_valid_until_s, kMaxLastSnapshot_s) / frame);
+  const double last =
+      frame *
+      std::floor(std::min(kAloftShare * flight.model_valid_until_s, kMaxLastSnapshot_s) / frame);
   if (last < 2.0 * frame) {
     throw InputError(f.name + ": stays aloft only " + format_number(flight.flight_time_s) +
                      " s, too short for three snapshots");
@@ -132,41 +135,53 @@ SyntheticPlan read_synthetic_plan_json(const std::string& text, const DesignReso
 
   if (root.contains("noise")) {
     const Json& noise = root["noise"];
-    if (!noise.is_object()) throw InputError("noise: expected an object, got " + std::string(type_name(noise)));
+    if (!noise.is_object())
+      throw InputError("noise: expected an object, got " + std::string(type_name(noise)));
     plan.noise.given = true;
     plan.noise.height_m = number_member(noise, "height_m", "noise", 0.0, 10.0);
     plan.noise.velocity_m_s = number_member(noise, "velocity_m_s", "noise", 0.0, 10.0);
     plan.noise.omega_rad_s = number_member(noise, "omega_rad_s", "noise", 0.0, 100.0);
   }
   plan.seed = static_cast<std::uint64_t>(optional_number(root, "seed", "", 0.0, 9.0e15, 1.0));
-  plan.frame_interval_s = optional_number(root, "frame_interval_s", "", 1e-4, 1.0, plan.frame_interval_s);
+  plan.frame_interval_s =
+      optional_number(root, "frame_interval_s", "", 1e-4, 1.0, plan.frame_interval_s);
 
   const Json& flights = member(root, "flights", "");
-  if (!flights.is_array() || flights.empty()) throw InputError("flights: expected a non-empty array");
-  if (flights.size() > static_cast<std::size_t>(kMaxFlights)) throw InputError("flights: more than 1000");
+  if (!flights.is_array() || flights.empty())
+    throw InputError("flights: expected a non-empty array");
+  if (flights.size() > static_cast<std::size_t>(kMaxFlights))
+    throw InputError("flights: more than 1000");
   for (std::size_t i = 0; i < flights.size(); ++i) {
     const std::string path = "flights[" + std::to_string(i) + "]";
     const Json& value = flights[i];
-    if (!value.is_object()) throw InputError(path + ": expected an object, got " + type_name(value));
+    if (!value.is_object())
+      throw InputError(path + ": expected an object, got " + type_name(value));
     SyntheticFlightPlan f;
     f.name = text_member(value, "name", path, "flight " + std::to_string(i + 1));
     const std::string role = text_member(value, "role", path, "training");
     if (role != "training" && role != "validation") {
-      throw InputError(path + ".role: expected \"training\" or \"validation\", got \"" + role + "\"");
+      throw InputError(path + ".role: expected \"training\" or \"validation\", got \"" + role +
+                       "\"");
     }
     f.role = role == "training" ? FlightRole::Training : FlightRole::Validation;
-    f.design = read_plan_design(member(value, "design", path), path + ".design", resolve, f.design_path);
+    f.design =
+        read_plan_design(member(value, "design", path), path + ".design", resolve, f.design_path);
     f.spin_rad_s = optional_number(value, "spin_rad_s", path, 1.0, 1000.0, f.spin_rad_s);
-    f.tilt_rad = deg_to_rad(optional_number(value, "tilt_deg", path, 0.0, 30.0, rad_to_deg(f.tilt_rad)));
+    f.tilt_rad =
+        deg_to_rad(optional_number(value, "tilt_deg", path, 0.0, 30.0, rad_to_deg(f.tilt_rad)));
     f.height_m = optional_number(value, "height_m", path, 0.1, 10.0, f.height_m);
-    f.up_velocity_m_s = optional_number(value, "up_velocity_m_s", path, -10.0, 10.0, f.up_velocity_m_s);
+    f.up_velocity_m_s =
+        optional_number(value, "up_velocity_m_s", path, -10.0, 10.0, f.up_velocity_m_s);
     if (value.contains("times_s")) {
       const Json& times = value["times_s"];
-      if (!times.is_array() || times.size() < 2) throw InputError(path + ".times_s: expected at least 2 times");
+      if (!times.is_array() || times.size() < 2)
+        throw InputError(path + ".times_s: expected at least 2 times");
       for (std::size_t k = 0; k < times.size(); ++k) {
-        f.times_s.push_back(number(times[k], path + ".times_s[" + std::to_string(k) + "]", 0.0, kMaxFlightSpan_s));
+        f.times_s.push_back(
+            number(times[k], path + ".times_s[" + std::to_string(k) + "]", 0.0, kMaxFlightSpan_s));
         if (k > 0 && f.times_s[k] <= f.times_s[k - 1]) {
-          throw InputError(path + ".times_s[" + std::to_string(k) + "]: not after the previous time");
+          throw InputError(path + ".times_s[" + std::to_string(k) +
+                           "]: not after the previous time");
         }
       }
     }
@@ -183,14 +198,16 @@ FlightSet synthesize_flights(const SyntheticPlan& plan, const ReplaySettings& se
   FlightSet set;
   set.name = plan.name;
   set.synthetic = true;
-  set.source = "SYNTHETIC, not measured: simulated by `bamboo synth-flights` with the reference model '" +
-               plan.reference.name + "'" +
-               (plan.reference_aero_path.empty() ? "" : " (" + plan.reference_aero_path + ")") +
-               (sigma.given ? ", Gaussian noise sigma height " + format_number(sigma.height_m) + " m, velocity " +
-                                  format_number(sigma.velocity_m_s) + " m/s, angular velocity " +
-                                  format_number(sigma.omega_rad_s) + " rad/s per component"
-                            : ", no noise") +
-               ", seed " + std::to_string(plan.seed) + ". See data/flights/README.md.";
+  set.source =
+      "SYNTHETIC, not measured: simulated by `bamboo synth-flights` with the reference model '" +
+      plan.reference.name + "'" +
+      (plan.reference_aero_path.empty() ? "" : " (" + plan.reference_aero_path + ")") +
+      (sigma.given
+           ? ", Gaussian noise sigma height " + format_number(sigma.height_m) + " m, velocity " +
+                 format_number(sigma.velocity_m_s) + " m/s, angular velocity " +
+                 format_number(sigma.omega_rad_s) + " rad/s per component"
+           : ", no noise") +
+      ", seed " + std::to_string(plan.seed) + ". See data/flights/README.md.";
 
   for (const SyntheticFlightPlan& f : plan.flights) {
     const FlightModel model = make_flight_model(f.design, settings.elements_per_wing);
@@ -215,17 +232,21 @@ FlightSet synthesize_flights(const SyntheticPlan& plan, const ReplaySettings& se
       flight.snapshots.push_back(release);
     }
     const ReplayedFlight truth = replay_flight(flight, model, table, settings);
-    if (truth.snapshots.size() != times.size()) throw InputError(f.name + ": the reference flight diverged");
+    if (truth.snapshots.size() != times.size())
+      throw InputError(f.name + ": the reference flight diverged");
 
     // what the cameras would read
     for (std::size_t i = 0; i < times.size(); ++i) {
       FlightSnapshot& s = flight.snapshots[i];
       const FlightSnapshot& exact = i == 0 ? release : truth.snapshots[i];
       s.t_s = times[i] - times[0];
-      s.height_m = std::max(0.0, round_to(exact.height_m + noise(sigma.height_m), kHeightResolution_m));
+      s.height_m =
+          std::max(0.0, round_to(exact.height_m + noise(sigma.height_m), kHeightResolution_m));
       for (int c = 0; c < 3; ++c) {
-        s.velocity_m_s[c] = round_to(exact.velocity_m_s[c] + noise(sigma.velocity_m_s), kVelocityResolution_m_s);
-        s.omega_rad_s[c] = round_to(exact.omega_rad_s[c] + noise(sigma.omega_rad_s), kOmegaResolution_rad_s);
+        s.velocity_m_s[c] =
+            round_to(exact.velocity_m_s[c] + noise(sigma.velocity_m_s), kVelocityResolution_m_s);
+        s.omega_rad_s[c] =
+            round_to(exact.omega_rad_s[c] + noise(sigma.omega_rad_s), kOmegaResolution_rad_s);
       }
     }
     set.flights.push_back(std::move(flight));

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "bamboo/aero.h"
 #include "bamboo/error.h"
@@ -32,27 +32,29 @@ struct Range {
   double min;
   double max;
 };
-constexpr Range kReynolds{1.0e-3, 1.0e7};      // a Reynolds number: must be positive
-constexpr Range kCoefficient{0.0, 100.0};      // cl_max, cd_normal, friction
+constexpr Range kReynolds{1.0e-3, 1.0e7};  // a Reynolds number: must be positive
+constexpr Range kCoefficient{0.0, 100.0};  // cl_max, cd_normal, friction
 constexpr Range kAlpha_deg{-90.0, 90.0};
 constexpr Range kAlphaWeight_per_rad{1.0e-6, 1.0e3};
 constexpr Range kReynoldsWeight{1.0e-12, 1.0};
-constexpr Range kWeight{-1.0e3, 1.0e3};        // RBF weights of c_d and c_l
+constexpr Range kWeight{-1.0e3, 1.0e3};  // RBF weights of c_d and c_l
 
 double number(const Json& value, const std::string& path, Range range) {
   if (!value.is_number()) throw InputError(path + ": not a number, got " + type_name(value));
   const double x = value.get<double>();
   if (!std::isfinite(x)) throw InputError(path + ": not a finite number");
   if (x < range.min || x > range.max) {
-    const std::string why = range.min > 0.0 && x <= 0.0 ? "must be positive, got "
-                                                        : "must be within " + format_number(range.min) +
-                                                              ".." + format_number(range.max) + ", got ";
+    const std::string why = range.min > 0.0 && x <= 0.0
+                                ? "must be positive, got "
+                                : "must be within " + format_number(range.min) + ".." +
+                                      format_number(range.max) + ", got ";
     throw InputError(path + ": " + why + format_number(x));
   }
   return x;
 }
 
-double number_member(const Json& object, const std::string& key, const std::string& path, Range range) {
+double number_member(const Json& object, const std::string& key, const std::string& path,
+                     Range range) {
   return number(member(object, key, path), path, range);
 }
 
@@ -75,8 +77,9 @@ void read_reynolds_range(const Json& root, AeroModel& model) {
   model.reynolds_min = number(range[0], "reynolds_range[0]", kReynolds);
   model.reynolds_max = number(range[1], "reynolds_range[1]", kReynolds);
   if (!(model.reynolds_min < model.reynolds_max)) {
-    throw InputError("reynolds_range: min must be below max, got [" + format_number(model.reynolds_min) +
-                     ", " + format_number(model.reynolds_max) + "]");
+    throw InputError("reynolds_range: min must be below max, got [" +
+                     format_number(model.reynolds_min) + ", " + format_number(model.reynolds_max) +
+                     "]");
   }
 }
 
@@ -111,7 +114,8 @@ RbfModel read_rbf(const Json& root) {
   rbf.reynolds_weight = number_member(w, "reynolds", "distance_weights.reynolds", kReynoldsWeight);
 
   const Json& centers = member(root, "centers", "centers");
-  if (!centers.is_array()) throw InputError(std::string("centers: expected an array, got ") + type_name(centers));
+  if (!centers.is_array())
+    throw InputError(std::string("centers: expected an array, got ") + type_name(centers));
   if (centers.empty()) throw InputError("centers: at least one centre is needed");
   if (centers.size() > static_cast<std::size_t>(kMaxRbfCenters)) {
     throw InputError("centers: " + std::to_string(centers.size()) + " centres, at most " +
@@ -150,11 +154,13 @@ AeroModel read_aero_json(const std::string& text) {
 
   AeroModel model;
   model.name = string_member(root, "name", "name", kMaxNameBytes);
-  model.source = root.contains("source") ? string_member(root, "source", "source", kMaxSourceBytes) : "";
+  model.source =
+      root.contains("source") ? string_member(root, "source", "source", kMaxSourceBytes) : "";
   read_reynolds_range(root, model);
 
   const Json& kind = member(root, "model", "model");
-  if (!kind.is_string()) throw InputError(std::string("model: expected a string, got ") + type_name(kind));
+  if (!kind.is_string())
+    throw InputError(std::string("model: expected a string, got ") + type_name(kind));
   const std::string name = kind.get<std::string>();
   if (name == kPlateKind) {
     model.kind = AeroModel::Kind::RevolvingPlate;
@@ -177,8 +183,8 @@ std::string write_aero_json(const AeroModel& model) {
   root["name"] = model.name;
   root["model"] = model.kind == AeroModel::Kind::Rbf ? kRbfKind : kPlateKind;
   root["source"] = model.source;
-  root["reynolds_range"] = Json::array({finite(model.reynolds_min, "reynolds_min"),
-                                        finite(model.reynolds_max, "reynolds_max")});
+  root["reynolds_range"] = Json::array(
+      {finite(model.reynolds_min, "reynolds_min"), finite(model.reynolds_max, "reynolds_max")});
   if (model.kind == AeroModel::Kind::RevolvingPlate) {
     Json& p = root["parameters"];
     p["cl_max"] = finite(model.plate.cl_max, "plate.cl_max");

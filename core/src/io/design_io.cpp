@@ -232,10 +232,12 @@ Design read_design_json(const std::string& text) {
     const Json& launch = object_member(root, "launch", "launch");
     constexpr double kAny = 1e300;  // the ranges are validate(LaunchSettings)'s
     LaunchSettings settings;
-    settings.spin_rad_s = json_read::optional_number(launch, "spin_rad_s", "launch", -kAny, kAny, settings.spin_rad_s);
-    settings.height_m = json_read::optional_number(launch, "height_m", "launch", -kAny, kAny, settings.height_m);
-    settings.tilt_rad = deg_to_rad(json_read::optional_number(launch, "tilt_deg", "launch", -kAny, kAny,
-                                                              rad_to_deg(settings.tilt_rad)));
+    settings.spin_rad_s = json_read::optional_number(launch, "spin_rad_s", "launch", -kAny, kAny,
+                                                     settings.spin_rad_s);
+    settings.height_m =
+        json_read::optional_number(launch, "height_m", "launch", -kAny, kAny, settings.height_m);
+    settings.tilt_rad = deg_to_rad(json_read::optional_number(launch, "tilt_deg", "launch", -kAny,
+                                                              kAny, rad_to_deg(settings.tilt_rad)));
     validate(settings, "launch");
     design.launch = settings;
   }
@@ -261,7 +263,8 @@ Design read_design_json(const std::string& text) {
     if (!board_extra.empty()) extra["board"] = board_extra;
   }
   if (root.contains("launch")) {
-    const Json launch_extra = unknown_members(root["launch"], {"spin_rad_s", "height_m", "tilt_deg"});
+    const Json launch_extra =
+        unknown_members(root["launch"], {"spin_rad_s", "height_m", "tilt_deg"});
     if (!launch_extra.empty()) extra["launch"] = launch_extra;
   }
   design.extra_json = extra.dump();

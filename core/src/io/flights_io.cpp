@@ -15,7 +15,6 @@
 
 namespace bamboo {
 
-
 namespace {
 
 using json_read::check_header;
@@ -82,8 +81,9 @@ void check_snapshots(const RecordedFlight& flight, const std::string& path) {
   }
   for (std::size_t i = 1; i < flight.snapshots.size(); ++i) {
     if (flight.snapshots[i].t_s <= flight.snapshots[i - 1].t_s) {
-      throw InputError(path + ".snapshots[" + std::to_string(i) + "].t_s: " +
-                       format_number(flight.snapshots[i].t_s) + " s is not after the previous snapshot (" +
+      throw InputError(path + ".snapshots[" + std::to_string(i) +
+                       "].t_s: " + format_number(flight.snapshots[i].t_s) +
+                       " s is not after the previous snapshot (" +
                        format_number(flight.snapshots[i - 1].t_s) + " s)");
     }
   }
@@ -102,7 +102,8 @@ class DesignCache {
   const Design& by_path(const std::string& file_path, const std::string& field) {
     auto it = designs_.find(file_path);
     if (it != designs_.end()) return it->second;
-    if (!resolve_) throw InputError(field + ": design paths cannot be opened here; embed the design");
+    if (!resolve_)
+      throw InputError(field + ": design paths cannot be opened here; embed the design");
     std::string text;
     try {
       text = resolve_(file_path);
@@ -153,21 +154,25 @@ RecordedFlight read_flight(const Json& value, const std::string& path, DesignCac
   } else if (design.is_object()) {
     flight.design = DesignCache::parse(design.dump(), path + ".design");
   } else {
-    throw InputError(path + ".design: expected a path or an embedded design, got " + type_name(design));
+    throw InputError(path + ".design: expected a path or an embedded design, got " +
+                     type_name(design));
   }
 
   const Json& snapshots = member(value, "snapshots", path);
-  if (!snapshots.is_array()) throw InputError(path + ".snapshots: expected an array, got " + type_name(snapshots));
+  if (!snapshots.is_array())
+    throw InputError(path + ".snapshots: expected an array, got " + type_name(snapshots));
   if (snapshots.size() > static_cast<std::size_t>(kMaxSnapshots)) {
     throw InputError(path + ".snapshots: more than " + std::to_string(kMaxSnapshots));
   }
   for (std::size_t i = 0; i < snapshots.size(); ++i) {
-    flight.snapshots.push_back(read_snapshot(snapshots[i], path + ".snapshots[" + std::to_string(i) + "]"));
+    flight.snapshots.push_back(
+        read_snapshot(snapshots[i], path + ".snapshots[" + std::to_string(i) + "]"));
   }
   check_snapshots(flight, path);
 
-  flight.uncertainty = value.contains("uncertainty") ? read_uncertainty(value["uncertainty"], path + ".uncertainty")
-                                                     : file_uncertainty;
+  flight.uncertainty = value.contains("uncertainty")
+                           ? read_uncertainty(value["uncertainty"], path + ".uncertainty")
+                           : file_uncertainty;
   return flight;
 }
 
@@ -180,9 +185,10 @@ Json vector_json(const Eigen::Vector3d& v, const std::array<bool, 3>& known) {
 // indented JSON with arrays of numbers (points, vectors) kept on one line
 void pretty(const Json& value, const std::string& pad, std::ostringstream& out) {
   const auto primitive = [](const Json& v) { return v.is_primitive(); };
-  const bool flat_array = value.is_array() && std::all_of(value.begin(), value.end(), [&](const Json& v) {
-                            return v.is_primitive() || (v.is_array() && std::all_of(v.begin(), v.end(), primitive));
-                          });
+  const bool flat_array =
+      value.is_array() && std::all_of(value.begin(), value.end(), [&](const Json& v) {
+        return v.is_primitive() || (v.is_array() && std::all_of(v.begin(), v.end(), primitive));
+      });
   if (!value.is_structured() || value.empty() || flat_array) {
     out << value.dump();
     return;
@@ -281,7 +287,9 @@ const char* const kCsvOmega[3] = {"wx_rad_s", "wy_rad_s", "wz_rad_s"};
 
 }  // namespace
 
-const char* role_name(FlightRole role) { return role == FlightRole::Training ? "training" : "validation"; }
+const char* role_name(FlightRole role) {
+  return role == FlightRole::Training ? "training" : "validation";
+}
 
 FlightSet read_flights_json(const std::string& text, const DesignResolver& resolve) {
   const Json root = json_read::parse(text);
@@ -292,22 +300,27 @@ FlightSet read_flights_json(const std::string& text, const DesignResolver& resol
   set.source = text_member(root, "source", "", "", 4000);
   const auto synthetic = root.find("synthetic");
   if (synthetic != root.end()) {
-    if (!synthetic->is_boolean()) throw InputError("synthetic: expected true or false, got " + std::string(type_name(*synthetic)));
+    if (!synthetic->is_boolean())
+      throw InputError("synthetic: expected true or false, got " +
+                       std::string(type_name(*synthetic)));
     set.synthetic = synthetic->get<bool>();
   }
   const MeasurementUncertainty file_uncertainty =
-      root.contains("uncertainty") ? read_uncertainty(root["uncertainty"], "uncertainty") : MeasurementUncertainty{};
+      root.contains("uncertainty") ? read_uncertainty(root["uncertainty"], "uncertainty")
+                                   : MeasurementUncertainty{};
 
   const auto flights = root.find("flights");
   if (flights == root.end()) throw InputError("flights: missing");
-  if (!flights->is_array()) throw InputError("flights: expected an array, got " + std::string(type_name(*flights)));
+  if (!flights->is_array())
+    throw InputError("flights: expected an array, got " + std::string(type_name(*flights)));
   if (flights->empty()) throw InputError("flights: empty");
   if (flights->size() > static_cast<std::size_t>(kMaxFlights)) {
     throw InputError("flights: more than " + std::to_string(kMaxFlights));
   }
   DesignCache designs(resolve);
   for (std::size_t i = 0; i < flights->size(); ++i) {
-    set.flights.push_back(read_flight((*flights)[i], "flights[" + std::to_string(i) + "]", designs, file_uncertainty, i));
+    set.flights.push_back(read_flight((*flights)[i], "flights[" + std::to_string(i) + "]", designs,
+                                      file_uncertainty, i));
   }
   return set;
 }
@@ -331,7 +344,8 @@ std::string write_flights_json(const FlightSet& set) {
                       {"omega_rad_s", flight.uncertainty.omega_rad_s}};
       out << "      \"uncertainty\": " << u.dump() << ",\n";
     }
-    if (!flight.design_path.empty()) out << "      \"design_file\": " << Json(flight.design_path).dump() << ",\n";
+    if (!flight.design_path.empty())
+      out << "      \"design_file\": " << Json(flight.design_path).dump() << ",\n";
     const Json design = Json::parse(write_design_json(flight.design));
     out << "      \"design\": ";
     pretty(design, "      ", out);
@@ -366,21 +380,26 @@ FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolv
   while (std::getline(stream, line)) {
     ++line_number;
     if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line = line.substr(3);  // BOM
-    if (line.find_first_not_of(" \t,") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    if (line.find_first_not_of(" \t,") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
+      continue;
     const std::vector<std::string> cells = split_csv_line(line, line_number);
     const std::string where = "line " + std::to_string(line_number);
 
     if (header.empty()) {
       header = cells;
       for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (column.count(cells[i])) throw InputError(where + ": column " + cells[i] + " appears twice");
+        if (column.count(cells[i]))
+          throw InputError(where + ": column " + cells[i] + " appears twice");
         column[cells[i]] = static_cast<int>(i);
       }
       if (cells.size() == 1 && cells[0].find(';') != std::string::npos) {
-        throw InputError(where + ": the columns are separated by ';'; save the file as CSV with commas");
+        throw InputError(where +
+                         ": the columns are separated by ';'; save the file as CSV with commas");
       }
       for (const char* required : {"flight", "design", "t_s", "height_m"}) {
-        if (!column.count(required)) throw InputError(where + ": missing column " + std::string(required));
+        if (!column.count(required))
+          throw InputError(where + ": missing column " + std::string(required));
       }
       continue;
     }
@@ -400,7 +419,8 @@ FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolv
       if (!known) return 0.0;
       double x = 0.0;
       const std::string problem = parse_decimal(raw, x);
-      if (!problem.empty()) throw InputError(where + ", column " + name + ": " + problem + ": '" + raw + "'");
+      if (!problem.empty())
+        throw InputError(where + ", column " + name + ": " + problem + ": '" + raw + "'");
       check_range(x, lo, hi, where + ", column " + name);
       return x;
     };
@@ -411,7 +431,8 @@ FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolv
     const std::string role_text = cell("role").empty() ? "training" : cell("role");
     auto found = flight_index.find(name);
     if (found == flight_index.end()) {
-      if (set.flights.size() >= static_cast<std::size_t>(kMaxFlights)) throw InputError(where + ": more than 1000 flights");
+      if (set.flights.size() >= static_cast<std::size_t>(kMaxFlights))
+        throw InputError(where + ": more than 1000 flights");
       RecordedFlight flight;
       flight.name = name;
       flight.role = parse_role(role_text, where + ", column role");
@@ -423,10 +444,12 @@ FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolv
     }
     RecordedFlight& flight = set.flights[found->second];
     if (!design_path.empty() && design_path != flight.design_path) {
-      throw InputError(where + ", column design: flight " + name + " already flew " + flight.design_path);
+      throw InputError(where + ", column design: flight " + name + " already flew " +
+                       flight.design_path);
     }
     if (flight.snapshots.size() >= static_cast<std::size_t>(kMaxSnapshots)) {
-      throw InputError(where + ": flight " + name + " has more than " + std::to_string(kMaxSnapshots) + " snapshots");
+      throw InputError(where + ": flight " + name + " has more than " +
+                       std::to_string(kMaxSnapshots) + " snapshots");
     }
 
     FlightSnapshot s;
@@ -436,7 +459,8 @@ FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolv
     s.height_m = value("height_m", 0.0, kMaxHeight_m, known);
     if (!known) throw InputError(where + ", column height_m: empty");
     for (int i = 0; i < 3; ++i) {
-      s.velocity_m_s[i] = value(kCsvVelocity[i], -kMaxSpeed_m_s, kMaxSpeed_m_s, s.velocity_known[i]);
+      s.velocity_m_s[i] =
+          value(kCsvVelocity[i], -kMaxSpeed_m_s, kMaxSpeed_m_s, s.velocity_known[i]);
       s.omega_rad_s[i] = value(kCsvOmega[i], -kMaxOmega_rad_s, kMaxOmega_rad_s, s.omega_known[i]);
     }
     flight.snapshots.push_back(s);
@@ -456,13 +480,16 @@ FlightSet read_flights_file(const std::string& path, bool allow_outside_paths) {
     std::error_code ec;
     const fs::path file = fs::weakly_canonical(folder / fs::path(design_path), ec);
     if (ec) throw InputError(design_path + ": cannot open (" + ec.message() + ")");
-    const bool inside = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end()).first == folder.end();
+    const bool inside =
+        std::mismatch(folder.begin(), folder.end(), file.begin(), file.end()).first == folder.end();
     if (!allow_outside_paths && !inside) {
-      throw InputError(design_path + ": outside the flights file's folder; put the design beside it "
+      throw InputError(design_path +
+                       ": outside the flights file's folder; put the design beside it "
                        "(bamboo fit --allow-outside-paths reads it anyway)");
     }
     // a FIFO or a device would block or never end
-    if (fs::exists(file, ec) && !fs::is_regular_file(file, ec)) throw InputError(design_path + ": not a regular file");
+    if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+      throw InputError(design_path + ": not a regular file");
     return read_text_file(file.string());
   };
   const bool csv = path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;

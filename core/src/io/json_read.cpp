@@ -1,6 +1,5 @@
 // JSON reading shared by the file readers; see io/json_read.h.
 #include "io/json_read.h"
-#include "io/text_check.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,6 +7,7 @@
 
 #include "bamboo/error.h"
 #include "bamboo/io.h"
+#include "io/text_check.h"
 
 namespace bamboo::json_read {
 namespace {
@@ -52,7 +52,9 @@ std::string format_number(double x) {
   return buffer;
 }
 
-const char* type_name(const Json& value) { return value.is_number() ? "number" : value.type_name(); }
+const char* type_name(const Json& value) {
+  return value.is_number() ? "number" : value.type_name();
+}
 
 double shortest_file_value(double si, double (*to_file)(double), double (*to_si)(double)) {
   const double x = to_file(si);
@@ -112,13 +114,15 @@ std::string field(const std::string& path, const std::string& key) {
 }
 
 void check_header(const Json& root, const std::string& format, const std::string& what) {
-  if (!root.is_object()) throw InputError(what + ": expected a JSON object, got " + type_name(root));
+  if (!root.is_object())
+    throw InputError(what + ": expected a JSON object, got " + type_name(root));
   const Json& given = member(root, "format", "format");
   if (!given.is_string() || given.get<std::string>() != format) {
     throw InputError("format: expected \"" + format + "\"");
   }
   const Json& version = member(root, "version", "version");
-  if (!version.is_number()) throw InputError(std::string("version: not a number, got ") + type_name(version));
+  if (!version.is_number())
+    throw InputError(std::string("version: not a number, got ") + type_name(version));
   if (!version.is_number_integer() || version.get<long long>() != 1) {
     throw InputError("version: unsupported " + version.dump() + " (this reader knows version 1)");
   }
@@ -139,13 +143,14 @@ double number(const Json& value, const std::string& path, double lo, double hi) 
   return x;
 }
 
-double number_member(const Json& object, const std::string& key, const std::string& path, double lo, double hi) {
+double number_member(const Json& object, const std::string& key, const std::string& path, double lo,
+                     double hi) {
   const std::string where = field(path, key);
   return number(member(object, key, where), where, lo, hi);
 }
 
-double optional_number(const Json& object, const std::string& key, const std::string& path, double lo, double hi,
-                       double fallback) {
+double optional_number(const Json& object, const std::string& key, const std::string& path,
+                       double lo, double hi, double fallback) {
   return object.contains(key) ? number_member(object, key, path, lo, hi) : fallback;
 }
 
@@ -156,7 +161,8 @@ std::string text_member(const Json& object, const std::string& key, const std::s
   const std::string where = field(path, key);
   if (!it->is_string()) throw InputError(where + ": expected a string, got " + type_name(*it));
   std::string value = it->get<std::string>();
-  if (value.size() > max_bytes) throw InputError(where + ": longer than " + std::to_string(max_bytes) + " bytes");
+  if (value.size() > max_bytes)
+    throw InputError(where + ": longer than " + std::to_string(max_bytes) + " bytes");
   return value;
 }
 

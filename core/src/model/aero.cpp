@@ -1,7 +1,8 @@
 // Aerodynamic coefficients c(alpha, Re) = (c_d, c_l) (paper 4.1, 5.1).
 //
 // revolving plate:  c_l = cl_max sin(2a),  c_d = cd_normal sin^2(a) + friction / sqrt(Re)
-// rbf (paper 5.1):  c_d = sum_k wd_k (phi(r_k) + phi(r_k')),  c_l = sum_k wl_k (phi(r_k) - phi(r_k'))
+// rbf (paper 5.1):  c_d = sum_k wd_k (phi(r_k) + phi(r_k')),  c_l = sum_k wl_k (phi(r_k) -
+// phi(r_k'))
 //                   phi(r) = exp(-r^2),  r_k^2 = (A (a - a_k))^2 + (B (Re - Re_k))^2,
 //                   r_k' the same with -a_k (the ghost centre)
 // rbf on a plate prior: c = plate(a, Re) + rbf(a, Re), with c_d = max(0, .): drag never pushes
@@ -87,8 +88,8 @@ AeroCoefficients evaluate(const AeroModel& model, double alpha_rad, double reyno
   const double alpha = fold_alpha_rad(alpha_rad);
   const double a = std::fabs(alpha);
   const double re = clamp_reynolds(model, reynolds);
-  AeroCoefficients c = model.kind == AeroModel::Kind::Rbf ? rbf_at(model.rbf, a, re)
-                                                          : plate_at(model.plate, a, re);
+  AeroCoefficients c =
+      model.kind == AeroModel::Kind::Rbf ? rbf_at(model.rbf, a, re) : plate_at(model.plate, a, re);
   if (model.kind == AeroModel::Kind::Rbf && model.rbf_on_plate) {
     const AeroCoefficients prior = plate_at(model.plate, a, re);
     c.cd = std::max(0.0, c.cd + prior.cd);
@@ -140,7 +141,8 @@ std::vector<AeroCoefficients> sample_rbf(const AeroModel& model, int na, int nr)
         c.cl += cl_alpha[i * count + k] * factor_re[j * count + k];
       }
       if (model.rbf_on_plate) {
-        const AeroCoefficients prior = plate_at(model.plate, alpha_node(i, na), reynolds_node(model, j, nr));
+        const AeroCoefficients prior =
+            plate_at(model.plate, alpha_node(i, na), reynolds_node(model, j, nr));
         c.cd = std::max(0.0, c.cd + prior.cd);
         c.cl += prior.cl;
       }
@@ -162,7 +164,8 @@ std::vector<AeroCoefficients> sample(const AeroModel& model, int na, int nr) {
   return grid;
 }
 
-double deviation(const AeroCoefficients& mid, const AeroCoefficients& a, const AeroCoefficients& b) {
+double deviation(const AeroCoefficients& mid, const AeroCoefficients& a,
+                 const AeroCoefficients& b) {
   return std::max(std::fabs(mid.cd - 0.5 * (a.cd + b.cd)), std::fabs(mid.cl - 0.5 * (a.cl + b.cl)));
 }
 
@@ -175,12 +178,16 @@ struct Errors {
 // the error of the grid of n intervals; the fine grid's own error is about a quarter of it.
 Errors coarse_errors(const std::vector<AeroCoefficients>& fine, int na, int nr) {
   const int stride = nr + 1;
-  auto at = [&](int i, int j) -> const AeroCoefficients& { return fine[std::size_t(i) * stride + j]; };
+  auto at = [&](int i, int j) -> const AeroCoefficients& {
+    return fine[std::size_t(i) * stride + j];
+  };
   Errors e;
   for (int i = 0; i <= na; ++i) {
     for (int j = 0; j <= nr; ++j) {
-      if (i % 2 == 1 && j % 2 == 0) e.alpha = std::max(e.alpha, deviation(at(i, j), at(i - 1, j), at(i + 1, j)));
-      if (j % 2 == 1 && i % 2 == 0) e.reynolds = std::max(e.reynolds, deviation(at(i, j), at(i, j - 1), at(i, j + 1)));
+      if (i % 2 == 1 && j % 2 == 0)
+        e.alpha = std::max(e.alpha, deviation(at(i, j), at(i - 1, j), at(i + 1, j)));
+      if (j % 2 == 1 && i % 2 == 0)
+        e.reynolds = std::max(e.reynolds, deviation(at(i, j), at(i, j - 1), at(i, j + 1)));
     }
   }
   return e;
@@ -188,7 +195,8 @@ Errors coarse_errors(const std::vector<AeroCoefficients>& fine, int na, int nr) 
 
 }  // namespace
 
-CoefficientTable::CoefficientTable(const AeroModel& model, int alpha_intervals, int reynolds_intervals)
+CoefficientTable::CoefficientTable(const AeroModel& model, int alpha_intervals,
+                                   int reynolds_intervals)
     : model_(model) {
   constexpr int kMaxIntervals = 1022;  // (1022 + 1)^2 nodes stay within kMaxTableNodes
   const int na = std::clamp(2 * ((alpha_intervals + 1) / 2), 2, kMaxIntervals);
@@ -203,7 +211,8 @@ CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
   const double budget = 0.125 * kCoefficientTableTol;
   auto grown = [budget](int n, double error) {  // even, with 20% to spare; NaN keeps n
     if (!(error > budget)) return n;
-    return 2 * int(std::ceil(std::min(0.6 * n * std::sqrt(error / budget), double(kMaxTableNodes))));
+    return 2 *
+           int(std::ceil(std::min(0.6 * n * std::sqrt(error / budget), double(kMaxTableNodes))));
   };
   int na = 90;  // intervals: 1 degree
   int nr = 64;

@@ -1,4 +1,5 @@
-// Wing frames of docs/frames-and-units.md and small polygon helpers shared by mass, elements and export.
+// Wing frames of docs/frames-and-units.md and small polygon helpers shared by mass, elements and
+// export.
 #include "bamboo/design.h"
 
 #include <cmath>
@@ -6,8 +7,8 @@
 namespace bamboo {
 
 WingFrame wing_frame(const Design& design, const Wing& wing) {
-  const double phi = wing.mounting_direction_rad;   // Phi^j
-  const double theta = wing.mounting_angle_rad;     // Theta^j
+  const double phi = wing.mounting_direction_rad;  // Phi^j
+  const double theta = wing.mounting_angle_rad;    // Theta^j
   WingFrame f;
   f.origin = Eigen::Vector3d(0.0, design.wing_height_m, 0.0);
   f.radial = Eigen::Vector3d(std::cos(phi), 0.0, -std::sin(phi));
@@ -18,7 +19,8 @@ WingFrame wing_frame(const Design& design, const Wing& wing) {
   return f;
 }
 
-Eigen::Vector3d wing_point(const WingFrame& frame, const Wing& wing, const Eigen::Vector2d& local_m) {
+Eigen::Vector3d wing_point(const WingFrame& frame, const Wing& wing,
+                           const Eigen::Vector2d& local_m) {
   return frame.origin + wing.scale * (local_m.x() * frame.radial + local_m.y() * frame.chordwise);
 }
 

@@ -8,9 +8,10 @@
 //    angular velocity carried into the step's chart, dexp^-1_Theta(omega_n+1). A smooth flight
 //    takes the largest step; a tumbling body (its wobble as fast as its spin) takes short ones.
 //  - events: the stick tilting past 30 degrees while the model holds (failed, the red X; the
-//    flight goes on), the model's validity limit (spin below a share of the launch spin or reversed, or a fall faster
-//    than the blade tips move: the quasi-steady premise of dominant rotation fails, paper 8;
-//    the flight goes on), and the touchdown of the copter's lowest point, which ends it;
+//    flight goes on), the model's validity limit (spin below a share of the launch spin or
+//    reversed, or a fall faster than the blade tips move: the quasi-steady premise of dominant
+//    rotation fails, paper 8; the flight goes on), and the touchdown of the copter's lowest point,
+//    which ends it;
 //  - sampling: the trajectory is sampled between steps by the cubic Hermite through both ends
 //    of a step, so the sample spacing never shortens a step.
 // The wake starts in equilibrium with the launch state (the copter was spun up before release),

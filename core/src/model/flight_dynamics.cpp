@@ -68,9 +68,9 @@ State Dynamics::step(const State& s, const Offset& k1, double h, Offset* k4_out,
 
 double local_error(const Offset& k4, const Offset& k5, const Eigen::Vector3d& k5_theta, double h,
                    double momentum_scale) {
-  const double e = std::max({(k4.dx - k5.dx).norm(), (k4.dv - k5.dv).norm(),
-                             (k4.theta - k5_theta).norm(), (k4.dL - k5.dL).norm() / momentum_scale,
-                             std::abs(k4.du - k5.du)});
+  const double e =
+      std::max({(k4.dx - k5.dx).norm(), (k4.dv - k5.dv).norm(), (k4.theta - k5_theta).norm(),
+                (k4.dL - k5.dL).norm() / momentum_scale, std::abs(k4.du - k5.du)});
   return h / 6 * e;
 }
 

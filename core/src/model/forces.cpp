@@ -11,7 +11,8 @@
 //   f_d = -1/2 rho |v| v A c_d                             (eq. 4, against v)
 // c_l is odd in alpha, so the lift pushes away from the face the air strikes.
 // The force acts at the quarter chord behind the leading edge; which edge leads follows the
-// sign of the flow along the element's tangent at its centroid. Torques are summed about the centre of mass.
+// sign of the flow along the element's tangent at its centroid. Torques are summed about the centre
+// of mass.
 //
 // The loop runs over batches of elements in passes: the flow and angle at each element (no
 // branches, so the compiler vectorises it), the coefficient lookups, the forces (vectorised
@@ -33,7 +34,9 @@ constexpr double kStill_m2_s2 = 1e-18;  // below this the element sees no air
 // atan(u) for |u| <= tan(pi/12) by its Taylor series: the first omitted term is below 3e-10
 inline double small_atan(double u) {
   const double u2 = u * u;
-  return u * (1.0 - u2 * (1.0 / 3 - u2 * (1.0 / 5 - u2 * (1.0 / 7 - u2 * (1.0 / 9 - u2 * (1.0 / 11 - u2 / 13))))));
+  return u * (1.0 -
+              u2 * (1.0 / 3 -
+                    u2 * (1.0 / 5 - u2 * (1.0 / 7 - u2 * (1.0 / 9 - u2 * (1.0 / 11 - u2 / 13))))));
 }
 
 // atan2(-normal_speed, tangential_speed) with tangential_speed >= 0 (libm's is the costliest
@@ -83,7 +86,8 @@ inline void force_per_inflow(double vx, double vy, double vz, double nx, double 
   const double drag = still ? 0.0 : q_area * cd * speed;
   // lift: q (d_cl r + c_l d_r) N + q c_l r dN, r = |v| / v_t, N = |v|^2 n - vn v
   const double ratio = speed / tangential_safe;
-  const double d_ratio = (d_speed * tangential - speed * d_tangential) / (tangential_safe * tangential_safe);
+  const double d_ratio =
+      (d_speed * tangential - speed * d_tangential) / (tangential_safe * tangential_safe);
   const double lift_rate = lifts ? q_area * (d_cl * ratio + cl * d_ratio) : 0.0;
   const double lift = lifts ? q_area * cl * ratio : 0.0;
   const double two_vy = 2.0 * vy;
@@ -176,7 +180,8 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
     // centroid), eq. 2 with the wake, the angle of attack and the Reynolds number
     for (int k = 0; k < m; ++k) {
       const bool forward = (ox * kx[s + k] + oy * ky[s + k] + oz * kz[s + k]) +
-                               (cx * lx[s + k] + cy * ly[s + k] + cz * lz[s + k]) >= 0.0;
+                               (cx * lx[s + k] + cy * ly[s + k] + cz * lz[s + k]) >=
+                           0.0;
       // both loaded, then selected: a select, not a branch
       const double fx = fwx[s + k], fy = fwy[s + k], fz = fwz[s + k];
       const double bx = bkx[s + k], by = bky[s + k], bz = bkz[s + k];

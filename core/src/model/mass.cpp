@@ -43,7 +43,12 @@ PolygonIntegrals polygon_integrals(const std::vector<Eigen::Vector2d>& poly) {
     s.xy += (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0) * cross / 24.0;
   }
   if (s.area < 0.0) {  // clockwise outline: same integrals, opposite sign
-    s.area = -s.area; s.x = -s.x; s.y = -s.y; s.xx = -s.xx; s.yy = -s.yy; s.xy = -s.xy;
+    s.area = -s.area;
+    s.x = -s.x;
+    s.y = -s.y;
+    s.xx = -s.xx;
+    s.yy = -s.yy;
+    s.xy = -s.xy;
   }
   return s;
 }
@@ -60,13 +65,14 @@ Moments wing_moments(const Design& design, const Wing& wing) {
   // local displacement d = s (x r + y c) from the frame origin O
   const Eigen::Vector3d d_first = s * (p.x * f.radial + p.y * f.chordwise);
   const Eigen::Matrix3d d_second =
-      s * s * (p.xx * f.radial * f.radial.transpose() + p.yy * f.chordwise * f.chordwise.transpose() +
-               p.xy * (f.radial * f.chordwise.transpose() + f.chordwise * f.radial.transpose()));
+      s * s *
+      (p.xx * f.radial * f.radial.transpose() + p.yy * f.chordwise * f.chordwise.transpose() +
+       p.xy * (f.radial * f.chordwise.transpose() + f.chordwise * f.radial.transpose()));
   m.first = areal_density * (p.area * f.origin + d_first);
-  m.second = areal_density * (p.area * f.origin * f.origin.transpose() +
-                              f.origin * d_first.transpose() + d_first * f.origin.transpose() +
-                              d_second) +
-             m.mass * tau * tau / 12.0 * f.normal * f.normal.transpose();
+  m.second =
+      areal_density * (p.area * f.origin * f.origin.transpose() + f.origin * d_first.transpose() +
+                       d_first * f.origin.transpose() + d_second) +
+      m.mass * tau * tau / 12.0 * f.normal * f.normal.transpose();
   return m;
 }
 
@@ -98,7 +104,8 @@ MassProperties mass_properties(const Design& design) {
   props.center_of_mass_m = c;
   const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d inertia_origin = total.second.trace() * identity - total.second;
-  props.inertia_kg_m2 = inertia_origin - total.mass * (c.squaredNorm() * identity - c * c.transpose());
+  props.inertia_kg_m2 =
+      inertia_origin - total.mass * (c.squaredNorm() * identity - c * c.transpose());
   props.inertia_kg_m2 = 0.5 * (props.inertia_kg_m2 + props.inertia_kg_m2.transpose());
   props.com_to_stick_axis_m = std::hypot(c.x(), c.z());
 

@@ -1,14 +1,14 @@
 // Spin-axis alignment (paper 6.1), run once before the quality optimisation.
 //
 // 6.1.1 translational: min over {Phi^j}, {s^j} of  w_center C_center + w_preserve C_preserve
-//   (eq. 10; s^j from the user's own scales, see scale_preserve_cost), C_center the distance of the centre of mass from the stick axis, with COBYLA
-//   [Pow98] from NLopt. The distance term is an exact penalty (w_center is far above what
-//   balancing costs in scale changes), so eq. 10's minimiser is the smallest scale change
-//   that puts the centre of mass on the axis. COBYLA's linear models cannot follow the
-//   V-shaped valley of a distance, so it also gets that as two smooth equality
-//   constraints, com_x = com_z = 0; the objective and the recorded cost stay eq. 10.
-//   Candidates outside the buildable bounds get a cost above the start so COBYLA backs
-//   off; only buildable candidates can become the result.
+//   (eq. 10; s^j from the user's own scales, see scale_preserve_cost), C_center the distance of the
+//   centre of mass from the stick axis, with COBYLA [Pow98] from NLopt. The distance term is an
+//   exact penalty (w_center is far above what balancing costs in scale changes), so eq. 10's
+//   minimiser is the smallest scale change that puts the centre of mass on the axis. COBYLA's
+//   linear models cannot follow the V-shaped valley of a distance, so it also gets that as two
+//   smooth equality constraints, com_x = com_z = 0; the objective and the recorded cost stay
+//   eq. 10. Candidates outside the buildable bounds get a cost above the start so COBYLA backs off;
+//   only buildable candidates can become the result.
 // 6.1.2 angular: when the principal axis nearest the stick is the intermediate one (I_b),
 //   breadth-first search over a grid of stick length l and wing height h, starting at the
 //   user's values, for the nearest configuration whose stick is nearest the largest (I_a) or
@@ -74,7 +74,8 @@ double translation_objective(TranslationProblem& p, const double* x) {
     progress.iteration = r.evaluations;
     progress.evaluations = r.evaluations;
     progress.cost = p.best_cost;
-    progress.fraction = std::min(1.0, r.evaluations / double(p.settings->translational_max_evaluations));
+    progress.fraction =
+        std::min(1.0, r.evaluations / double(p.settings->translational_max_evaluations));
     if (!p.progress->report(progress)) {
       p.cancelled = true;
       p.opt->stop();
@@ -148,8 +149,8 @@ Design align_translation(const Design& design, const OptimizeSettings& settings,
     opt.set_bounds(lower, upper);
     nlopt_set_initial_step(opt.get(), step.data());
     const double tol[2] = {kCenterConstraintTol_mm, kCenterConstraintTol_mm};
-    opt.add_equality_constraints(2, [&p](double* result, const double* u) { center_constraint(p, result, u); },
-                                 tol);
+    opt.add_equality_constraints(
+        2, [&p](double* result, const double* u) { center_constraint(p, result, u); }, tol);
     nlopt_set_maxeval(opt.get(), budget);
     nlopt_set_xtol_abs1(opt.get(), 1e-9);
     nlopt_set_ftol_abs(opt.get(), 1e-10);
@@ -163,8 +164,8 @@ Design align_translation(const Design& design, const OptimizeSettings& settings,
   return record.changed ? translation_design(design, p.best_x.data()) : design;
 }
 
-Design align_angular(const Design& design, const OptimizeSettings& settings,
-                     ProgressSink& progress, StageRecord& record, bool* cancelled) {
+Design align_angular(const Design& design, const OptimizeSettings& settings, ProgressSink& progress,
+                     StageRecord& record, bool* cancelled) {
   record.stage = "angular alignment";
   const MassProperties start_props = mass_properties(design);
   const double start_angle = allowed_axis_angle_rad(start_props);

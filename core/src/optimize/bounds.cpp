@@ -74,7 +74,8 @@ int crossings(const Design& design, double hub_radius_m) {
   int count = 0;
   for (std::size_t j = 0; j < wings.size(); ++j) {
     for (std::size_t k = j + 1; k < wings.size(); ++k) {
-      count += piercings(wings[j], wings[k], hub_radius_m) + piercings(wings[k], wings[j], hub_radius_m);
+      count +=
+          piercings(wings[j], wings[k], hub_radius_m) + piercings(wings[k], wings[j], hub_radius_m);
     }
   }
   return count;
@@ -92,8 +93,8 @@ bool within_bounds(const Design& design, const Design& original, const OptimizeB
     const Wing& w = design.wings[j];
     const Wing& o = original.wings[j];
     if (!in_range(w.scale, bounds.scale_min, bounds.scale_max, o.scale)) return false;
-    if (!in_range(w.mounting_angle_rad, bounds.mounting_angle_min_rad, bounds.mounting_angle_max_rad,
-                  o.mounting_angle_rad)) {
+    if (!in_range(w.mounting_angle_rad, bounds.mounting_angle_min_rad,
+                  bounds.mounting_angle_max_rad, o.mounting_angle_rad)) {
       return false;
     }
     if (!(std::abs(w.mounting_direction_rad - o.mounting_direction_rad) <=

@@ -18,7 +18,10 @@ class QualityProblem {
  public:
   QualityProblem(const Design& start, const Design& original, const CoefficientTable& table,
                  const OptimizeSettings& settings)
-      : start_(start), original_(original), table_(table), settings_(settings),
+      : start_(start),
+        original_(original),
+        table_(table),
+        settings_(settings),
         height_ratio_(start.wing_height_m / start.stick.length_m) {
     const OptimizeBounds& b = settings.bounds;
     const double l0 = original.stick.length_m;
@@ -78,9 +81,9 @@ class QualityProblem {
 
 }  // namespace
 
-Design optimize_quality(const Design& design, const Design& original,
-                        const CoefficientTable& table, const OptimizeSettings& settings,
-                        ProgressSink& progress, StageRecord& record, bool* cancelled) {
+Design optimize_quality(const Design& design, const Design& original, const CoefficientTable& table,
+                        const OptimizeSettings& settings, ProgressSink& progress,
+                        StageRecord& record, bool* cancelled) {
   record.stage = "spin and flight quality";
   const QualityProblem problem(design, original, table, settings);
   SearchProblem search;

@@ -321,8 +321,9 @@ FlightOutcome fly_for_goal(const Design& design, const CoefficientTable& table,
                            const FlightGoalSettings& goal, int elements_per_wing) {
   const Launch launch = launch_of(design);  // the file's own launch, else the paper's
   const FlightModel model = make_flight_model(design, elements_per_wing);
-  return outcome_of(simulate(model, table, launch, fixed_step_settings(goal.fixed_step_s, goal.inflow)), model,
-                    launch);
+  return outcome_of(
+      simulate(model, table, launch, fixed_step_settings(goal.fixed_step_s, goal.inflow)), model,
+      launch);
 }
 
 FlightOutcome outcome_of(const Flight& flight, const FlightModel& model, const Launch& launch) {

@@ -36,7 +36,8 @@ constexpr double kQualityEnd = 0.95;
 
 // less time aloft or less climb than `reference` (the same launch)
 bool flies_worse(const Flight& flight, const Flight& reference) {
-  return flight.flight_time_s < reference.flight_time_s || flight.max_height_m < reference.max_height_m;
+  return flight.flight_time_s < reference.flight_time_s ||
+         flight.max_height_m < reference.max_height_m;
 }
 
 int evaluations_of(const std::vector<StageRecord>& stages) {
@@ -80,9 +81,11 @@ OptimizeResult optimize_design(const Design& design, const CoefficientTable& tab
     } else if (stage == 1) {
       next = align_angular(current, settings, stage_sink, record, &result.cancelled);
     } else if (settings.goal == OptimizeGoal::kFlight) {
-      next = optimize_flight(current, design, table, settings, stage_sink, record, &result.cancelled);
+      next =
+          optimize_flight(current, design, table, settings, stage_sink, record, &result.cancelled);
     } else {
-      next = optimize_quality(current, design, table, settings, stage_sink, record, &result.cancelled);
+      next =
+          optimize_quality(current, design, table, settings, stage_sink, record, &result.cancelled);
     }
     // a stage's result must stay a valid design; otherwise it is dropped
     try {
@@ -106,10 +109,10 @@ OptimizeResult optimize_design(const Design& design, const CoefficientTable& tab
     result.cancelled = !sink.report(p);
   }
   const Launch launch = launch_of(design);
-  result.flight_before =
-      simulate(make_flight_model(design, settings.elements_per_wing), table, launch, settings.check_flight);
-  result.flight_after =
-      simulate(make_flight_model(current, settings.elements_per_wing), table, launch, settings.check_flight);
+  result.flight_before = simulate(make_flight_model(design, settings.elements_per_wing), table,
+                                  launch, settings.check_flight);
+  result.flight_after = simulate(make_flight_model(current, settings.elements_per_wing), table,
+                                 launch, settings.check_flight);
   // the flight goal never hands back a design that flies worse than the user's: if the
   // flight the user sees lost time aloft or climb, the user's design stays as it was
   if (settings.goal == OptimizeGoal::kFlight && !result.flight_before.failed &&
@@ -119,9 +122,10 @@ OptimizeResult optimize_design(const Design& design, const CoefficientTable& tab
     result.flight_after = result.flight_before;
     for (StageRecord& s : result.stages) s.changed = false;
   }
-  result.flights_simulated = 2 + (settings.goal == OptimizeGoal::kFlight && result.stages.size() == 3
-                                      ? result.stages[2].evaluations
-                                      : 0);
+  result.flights_simulated =
+      2 + (settings.goal == OptimizeGoal::kFlight && result.stages.size() == 3
+               ? result.stages[2].evaluations
+               : 0);
   return result;
 }
 

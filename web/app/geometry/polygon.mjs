@@ -34,7 +34,10 @@ export function simplify(points, tolerance) {
     let worstDistance = tolerance;
     for (let i = first + 1; i < last; i++) {
       const d = distanceToSegment(points[i], points[first], points[last]);
-      if (d > worstDistance) { worst = i; worstDistance = d; }
+      if (d > worstDistance) {
+        worst = i;
+        worstDistance = d;
+      }
     }
     if (worst >= 0) {
       keep[worst] = 1;
@@ -67,7 +70,10 @@ export function smooth(points, radius) {
     const r = Math.min(radius, i, points.length - 1 - i);
     let sx = 0;
     let sy = 0;
-    for (let k = i - r; k <= i + r; k++) { sx += points[k][0]; sy += points[k][1]; }
+    for (let k = i - r; k <= i + r; k++) {
+      sx += points[k][0];
+      sy += points[k][1];
+    }
     return [sx / (2 * r + 1), sy / (2 * r + 1)];
   });
 }
@@ -101,10 +107,16 @@ export function segmentsIntersect(p1, p2, q1, q2) {
   const d4 = cross(p1, p2, q2);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
   const onSegment = (a, b, p) =>
-    Math.min(a[0], b[0]) <= p[0] && p[0] <= Math.max(a[0], b[0]) &&
-    Math.min(a[1], b[1]) <= p[1] && p[1] <= Math.max(a[1], b[1]);
-  return (d1 === 0 && onSegment(q1, q2, p1)) || (d2 === 0 && onSegment(q1, q2, p2)) ||
-         (d3 === 0 && onSegment(p1, p2, q1)) || (d4 === 0 && onSegment(p1, p2, q2));
+    Math.min(a[0], b[0]) <= p[0] &&
+    p[0] <= Math.max(a[0], b[0]) &&
+    Math.min(a[1], b[1]) <= p[1] &&
+    p[1] <= Math.max(a[1], b[1]);
+  return (
+    (d1 === 0 && onSegment(q1, q2, p1)) ||
+    (d2 === 0 && onSegment(q1, q2, p2)) ||
+    (d3 === 0 && onSegment(p1, p2, q1)) ||
+    (d4 === 0 && onSegment(p1, p2, q2))
+  );
 }
 
 /// The first pair of non-neighbouring edges of a closed polygon that cross, or null.
@@ -112,7 +124,7 @@ export function findSelfCrossing(points) {
   const n = points.length;
   for (let i = 0; i < n; i++) {
     for (let j = i + 2; j < n; j++) {
-      if (i === 0 && j === n - 1) continue;  // these two edges share point 0
+      if (i === 0 && j === n - 1) continue; // these two edges share point 0
       if (segmentsIntersect(points[i], points[(i + 1) % n], points[j], points[(j + 1) % n])) return [i, j];
     }
   }
@@ -125,7 +137,7 @@ export function containsPoint(points, p) {
   for (let i = 0, j = points.length - 1; i < points.length; j = i++) {
     const [xi, yi] = points[i];
     const [xj, yj] = points[j];
-    if ((yi > p[1]) !== (yj > p[1]) && p[0] < ((xj - xi) * (p[1] - yi)) / (yj - yi) + xi) inside = !inside;
+    if (yi > p[1] !== yj > p[1] && p[0] < ((xj - xi) * (p[1] - yi)) / (yj - yi) + xi) inside = !inside;
   }
   return inside;
 }

@@ -5,16 +5,23 @@
 // M is the midpoint of the outline's crossings with the stick's circle; the mounting direction
 // Phi is M's angle about the stick, and the outline is rotated by -Phi into wing-local
 // coordinates so that x runs radially through M (see top-view.mjs for the axes).
-import { dropClosePoints, findSelfCrossing, segmentCircleCrossings, signedArea, simplifyToAtMost, smooth } from './polygon.mjs';
+import {
+  dropClosePoints,
+  findSelfCrossing,
+  segmentCircleCrossings,
+  signedArea,
+  simplifyToAtMost,
+  smooth,
+} from './polygon.mjs';
 import { t } from '../i18n/i18n.mjs';
 import '../i18n/messages/editor.mjs';
 import { angleOfTop, topToLocal, wrapDeg } from './top-view.mjs';
 
 export const kStrokeTolerance_mm = 1;
 export const kMaxOutlinePoints = 60;
-export const kNearStick_mm = 30;       // a stroke must start and end this close to the stick
+export const kNearStick_mm = 30; // a stroke must start and end this close to the stick
 export const kMinWingArea_mm2 = 40;
-export const kMinWingReach_mm = 8;     // the wing must reach out at least this far
+export const kMinWingReach_mm = 8; // the wing must reach out at least this far
 
 /// Smooths and simplifies a raw stroke (top-view mm), keeping its two ends.
 export function cleanStroke(raw) {
@@ -24,7 +31,7 @@ export function cleanStroke(raw) {
 }
 
 function round2(value) {
-  return Math.round(value * 100) / 100 + 0;  // + 0 turns -0 into 0
+  return Math.round(value * 100) / 100 + 0; // + 0 turns -0 into 0
 }
 
 /// The mounting point M of a top-view outline: the midpoint of its crossings with the stick.
@@ -41,7 +48,10 @@ export function mountingPoint(outline, stickRadius_mm) {
 function centroid(outline) {
   let cx = 0;
   let cy = 0;
-  for (const [x, y] of outline) { cx += x; cy += y; }
+  for (const [x, y] of outline) {
+    cx += x;
+    cy += y;
+  }
   return [cx / outline.length, cy / outline.length];
 }
 

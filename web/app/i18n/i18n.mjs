@@ -65,7 +65,9 @@ export function tCount(key, count, params = {}) {
 /** `value` with `digits` decimals, in the current locale's way of writing numbers. */
 export function formatNumber(value, digits = 0) {
   return new Intl.NumberFormat(current, {
-    minimumFractionDigits: digits, maximumFractionDigits: digits, useGrouping: false,
+    minimumFractionDigits: digits,
+    maximumFractionDigits: digits,
+    useGrouping: false,
   }).format(value);
 }
 

@@ -56,18 +56,28 @@ export async function openDesignStore(indexedDB = globalThis.indexedDB) {
       return all.sort((a, b) => b.updated_ms - a.updated_ms);
     },
     get: (id) => read('designs', (s) => s.get(id)),
-    put: (entry) => write(['designs'], (tx) => { tx.objectStore('designs').put(entry); }),
-    remove: (id) => write(['designs'], (tx) => { tx.objectStore('designs').delete(id); }),
+    put: (entry) =>
+      write(['designs'], (tx) => {
+        tx.objectStore('designs').put(entry);
+      }),
+    remove: (id) =>
+      write(['designs'], (tx) => {
+        tx.objectStore('designs').delete(id);
+      }),
     /// Replaces the whole list (import); the current design stays the caller's business.
-    replaceAll: (entries) => write(['designs'], (tx) => {
-      const s = tx.objectStore('designs');
-      s.clear();
-      for (const entry of entries) s.put(entry);
-    }),
+    replaceAll: (entries) =>
+      write(['designs'], (tx) => {
+        const s = tx.objectStore('designs');
+        s.clear();
+        for (const entry of entries) s.put(entry);
+      }),
     async getMeta(key) {
       return (await read('meta', (s) => s.get(key)))?.value;
     },
-    setMeta: (key, value) => write(['meta'], (tx) => { tx.objectStore('meta').put({ key, value }); }),
+    setMeta: (key, value) =>
+      write(['meta'], (tx) => {
+        tx.objectStore('meta').put({ key, value });
+      }),
 
     /// Keeps a text that did not open; returns how many older copies were dropped to stay
     /// within kMaxBrokenCopies.
@@ -89,5 +99,7 @@ export async function openDesignStore(indexedDB = globalThis.indexedDB) {
 
 /// A fresh id for a design entry.
 export function newDesignId() {
-  return globalThis.crypto?.randomUUID?.() ?? `d${Date.now().toString(36)}${Math.random().toString(36).slice(2)}`;
+  return (
+    globalThis.crypto?.randomUUID?.() ?? `d${Date.now().toString(36)}${Math.random().toString(36).slice(2)}`
+  );
 }

@@ -46,9 +46,11 @@ export function createFileOpening({ bamboo, history, commit, messages, editor, d
   });
   acceptDrops(document.body, openFile);
 
-  fetchExamples(dataBase).then((list) => {
-    fillExamples($('examples'), list);
-  }).catch((err) => messages.problem(t('app.examplesFailed'), [], err.message));
+  fetchExamples(dataBase)
+    .then((list) => {
+      fillExamples($('examples'), list);
+    })
+    .catch((err) => messages.problem(t('app.examplesFailed'), [], err.message));
   $('examples').addEventListener('change', async (event) => {
     const file = event.target.value;
     event.target.value = '';

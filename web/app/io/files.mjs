@@ -6,8 +6,12 @@ import '../i18n/messages/app.mjs';
 /// NAME.bamboo.json from a design's name: its letters and digits in any script (竹とんぼ
 /// stays 竹とんぼ), everything else a dash. NFKC turns full-width letters into plain ones.
 export function fileNameFor(design) {
-  const slug = String(design.name ?? '').normalize('NFKC').toLowerCase()
-    .replace(/[^\p{L}\p{M}\p{N}]+/gu, '-').replace(/^-+|-+$/g, '').slice(0, 60);
+  const slug = String(design.name ?? '')
+    .normalize('NFKC')
+    .toLowerCase()
+    .replace(/[^\p{L}\p{M}\p{N}]+/gu, '-')
+    .replace(/^-+|-+$/g, '')
+    .slice(0, 60);
   return `${slug || 'bamboo-copter'}.bamboo.json`;
 }
 
@@ -25,7 +29,7 @@ export function designText(design) {
   return JSON.stringify(design, null, 2) + '\n';
 }
 
-const kMaxFileBytes = 1 << 20;  // the core refuses more, docs/formats.md
+const kMaxFileBytes = 1 << 20; // the core refuses more, docs/formats.md
 
 /// Reads a File the user picked or dropped; rejects in plain words.
 export async function readDesignFile(file) {

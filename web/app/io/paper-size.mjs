@@ -11,9 +11,9 @@ export function paperForLocales(locales) {
   const first = locales.find((tag) => typeof tag === 'string' && tag.length > 0) ?? '';
   let region;
   try {
-    region = new Intl.Locale(first).region ?? '';  // 'en' alone names no country: A4
+    region = new Intl.Locale(first).region ?? ''; // 'en' alone names no country: A4
   } catch {
-    region = '';  // not a language tag: the A4 world
+    region = ''; // not a language tag: the A4 world
   }
   return region === 'US' || region === 'CA' ? 'letter' : 'a4';
 }
@@ -24,9 +24,11 @@ export function loadPaper() {
   try {
     kept = localStorage.getItem(kStorageKey);
   } catch {
-    kept = null;  // storage off: the locale decides
+    kept = null; // storage off: the locale decides
   }
-  return kPapers.includes(kept) ? kept : paperForLocales([...(navigator.languages ?? []), navigator.language]);
+  return kPapers.includes(kept)
+    ? kept
+    : paperForLocales([...(navigator.languages ?? []), navigator.language]);
 }
 
 export function savePaper(paper) {

@@ -6,7 +6,7 @@ import { Inflate, deflateSync } from 'fflate';
 const kPrefix = 'design=1.';
 /// Browsers, chat apps and QR scanners all cope with links up to this length.
 export const kMaxLinkChars = 2000;
-const kMaxDesignBytes = 1 << 20;  // the core refuses bigger designs, docs/formats.md
+const kMaxDesignBytes = 1 << 20; // the core refuses bigger designs, docs/formats.md
 
 function toBase64Url(bytes) {
   let binary = '';
@@ -15,7 +15,8 @@ function toBase64Url(bytes) {
 }
 
 function fromBase64Url(text) {
-  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('the link is damaged (it has letters a link of ours never has)');
+  if (!/^[A-Za-z0-9_-]*$/.test(text))
+    throw new Error('the link is damaged (it has letters a link of ours never has)');
   const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
   return Uint8Array.from(binary, (c) => c.charCodeAt(0));
 }
@@ -53,6 +54,9 @@ export function sharedDesignText(hash) {
   }
   const bytes = new Uint8Array(total);
   let at = 0;
-  for (const chunk of chunks) { bytes.set(chunk, at); at += chunk.length; }
+  for (const chunk of chunks) {
+    bytes.set(chunk, at);
+    at += chunk.length;
+  }
   return new TextDecoder().decode(bytes);
 }

@@ -11,7 +11,7 @@ function remembered() {
   try {
     return localStorage.getItem(kKey) === '1';
   } catch {
-    return false;  // storage refused (private mode): the default air
+    return false; // storage refused (private mode): the default air
   }
 }
 

@@ -12,11 +12,11 @@ const kInk = '#1f2933';
 const kSoft = '#52606d';
 const kGrid = '#e3e8ee';
 const kStandard = '#8a96a3';
-const kHeightColor = '#1c64d8';  // as the flight graph
+const kHeightColor = '#1c64d8'; // as the flight graph
 const kSpinColor = '#e07b00';
-const kPad = { left: 44, right: 18, top: 40, bottom: 34, gap: 24 };  // CSS px
+const kPad = { left: 44, right: 18, top: 40, bottom: 34, gap: 24 }; // CSS px
 const kDot_px = 4;
-const kMaxIntervals = 4;  // grid lines per plot, at most
+const kMaxIntervals = 4; // grid lines per plot, at most
 
 // axis steps that suit these flights: metres, rad/s and seconds
 const kHeightSteps_m = [0.05, 0.1, 0.2, 0.5, 1];
@@ -74,13 +74,28 @@ function drawFlight(ctx, w, h, flight) {
   const X = (t) => x.x0 + ((t - time.v0) / (time.v1 - time.v0)) * (x.x1 - x.x0);
   const dotsT = Array.from(flight.t_s, (t) => t - t0);
   const panels = [
-    { key: 'height_m', title: t('flight.heightAxis'), color: kHeightColor, steps: kHeightSteps_m, y0: kPad.top },
-    { key: 'spin_rad_s', title: t('flight.spinAxis'), color: kSpinColor, steps: kSpinSteps_rad_s, y0: kPad.top + plotH + kPad.gap },
+    {
+      key: 'height_m',
+      title: t('flight.heightAxis'),
+      color: kHeightColor,
+      steps: kHeightSteps_m,
+      y0: kPad.top,
+    },
+    {
+      key: 'spin_rad_s',
+      title: t('flight.spinAxis'),
+      color: kSpinColor,
+      steps: kSpinSteps_rad_s,
+      y0: kPad.top + plotH + kPad.gap,
+    },
   ];
   for (const p of panels) {
     const box = { ...x, y0: p.y0, y1: p.y0 + plotH };
-    const values = [...flight.measured[p.key], ...flight.curve_default[p.key], ...flight.curve_fitted[p.key]]
-      .filter(Number.isFinite);
+    const values = [
+      ...flight.measured[p.key],
+      ...flight.curve_default[p.key],
+      ...flight.curve_fitted[p.key],
+    ].filter(Number.isFinite);
     const value = axisFor(Math.min(...values), Math.max(...values), p.steps);
     const Y = (v) => box.y1 - ((v - value.v0) / (value.v1 - value.v0)) * (box.y1 - box.y0);
     drawGrid(ctx, box, value, X, Y, { time: p === panels[1] ? time : null, title: p.title, color: p.color });
@@ -169,7 +184,11 @@ function drawLegend(ctx, x0, y) {
   ctx.textAlign = 'left';
   const mid = () => y + 7;
   let x = x0;
-  for (const [kind, label] of [['dot', t('calibrate.filmed')], ['dash', t('calibrate.standard')], ['line', t('calibrate.learnedLine')]]) {
+  for (const [kind, label] of [
+    ['dot', t('calibrate.filmed')],
+    ['dash', t('calibrate.standard')],
+    ['line', t('calibrate.learnedLine')],
+  ]) {
     if (kind === 'dot') drawDots(ctx, [0], [0], () => x + 4, mid);
     else if (kind === 'dash') strokeCurve(ctx, [x, x + 14], [0, 0], (v) => v, mid, kStandard, [4, 2]);
     else {

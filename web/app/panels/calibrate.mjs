@@ -18,55 +18,90 @@ import { localize, onLanguageChange, t, tCount } from '../i18n/i18n.mjs';
 import '../i18n/messages/calibrate.mjs';
 import '../i18n/messages/designs.mjs';
 
-export const kDefaultCenters = 3;  // a few seconds in the browser; `bamboo fit` uses 8
+export const kDefaultCenters = 3; // a few seconds in the browser; `bamboo fit` uses 8
 const kMaxCenters = 12;
 const kExampleFile = 'flights/synthetic.flights.json';
 
 // the panel's markup; its words are message keys (messages/calibrate.mjs), filled in by localize
 const words = (key, props = {}) => el('span', { ...props, 'data-i18n': key });
-const button = (id, key, props = {}) => el('button', { type: 'button', id: `calibrate-${id}`, ...props, 'data-i18n': key });
-const modelChoice = (value, key) => el('label', {}, [
-  el('input', { type: 'radio', name: 'calibrate-model', value, checked: value === 'standard' }), ' ', words(key),
-]);
+const button = (id, key, props = {}) =>
+  el('button', { type: 'button', id: `calibrate-${id}`, ...props, 'data-i18n': key });
+const modelChoice = (value, key) =>
+  el('label', {}, [
+    el('input', { type: 'radio', name: 'calibrate-model', value, checked: value === 'standard' }),
+    ' ',
+    words(key),
+  ]);
 function panelMarkup() {
   return [
     el('h2', { id: 'calibrate-title', 'data-i18n': 'calibrate.title' }),
     el('p', { className: 'muted', 'data-i18n': 'calibrate.intro' }),
     el('p', { className: 'calibrate-kept', id: 'calibrate-kept', hidden: true }, [
-      words('calibrate.kept'), ' ', button('forget', 'calibrate.forget'),
+      words('calibrate.kept'),
+      ' ',
+      button('forget', 'calibrate.forget'),
     ]),
     el('div', { className: 'button-row' }, [
       button('example', 'calibrate.example'),
       button('open', 'calibrate.open', { 'data-i18n-title': 'calibrate.openTitle' }),
       el('input', {
-        type: 'file', id: 'calibrate-file', multiple: true, accept: '.json,.csv', hidden: true,
+        type: 'file',
+        id: 'calibrate-file',
+        multiple: true,
+        accept: '.json,.csv',
+        hidden: true,
         'data-i18n-aria-label': 'calibrate.fileInput',
       }),
     ]),
-    el('p', { className: 'calibrate-loaded', id: 'calibrate-loaded', 'aria-live': 'polite', 'data-i18n': 'calibrate.noneLoaded' }),
+    el('p', {
+      className: 'calibrate-loaded',
+      id: 'calibrate-loaded',
+      'aria-live': 'polite',
+      'data-i18n': 'calibrate.noneLoaded',
+    }),
     el('div', { className: 'calibrate-run' }, [
       el('label', { htmlFor: 'calibrate-centers' }, [
-        words('calibrate.detail'), ' ', words('calibrate.detailHint', { className: 'control-hint' }),
+        words('calibrate.detail'),
+        ' ',
+        words('calibrate.detailHint', { className: 'control-hint' }),
       ]),
-      el('input', { type: 'number', id: 'calibrate-centers', min: 1, max: kMaxCenters, step: 1, value: kDefaultCenters }),
+      el('input', {
+        type: 'number',
+        id: 'calibrate-centers',
+        min: 1,
+        max: kMaxCenters,
+        step: 1,
+        value: kDefaultCenters,
+      }),
       button('start', 'calibrate.start', { className: 'primary', disabled: true }),
     ]),
     el('div', { className: 'calibrate-status', id: 'calibrate-status', hidden: true }, [
-      el('progress', { id: 'calibrate-progress', max: 1, value: 0, 'data-i18n-aria-label': 'calibrate.progress' }),
+      el('progress', {
+        id: 'calibrate-progress',
+        max: 1,
+        value: 0,
+        'data-i18n-aria-label': 'calibrate.progress',
+      }),
       el('span', { id: 'calibrate-stage', 'aria-live': 'polite' }),
       button('cancel', 'calibrate.cancel'),
     ]),
     el('div', { className: 'calibrate-result', id: 'calibrate-result', hidden: true }, [
       el('table', { className: 'calibrate-table', id: 'calibrate-summary' }, [
         el('caption', { 'data-i18n': 'calibrate.tableCaption' }),
-        el('thead', {}, [el('tr', {}, [
-          el('td'),
-          el('th', { scope: 'col', 'data-i18n': 'calibrate.standardAir' }),
-          el('th', { scope: 'col', 'data-i18n': 'calibrate.learnedAir' }),
-        ])]),
+        el('thead', {}, [
+          el('tr', {}, [
+            el('td'),
+            el('th', { scope: 'col', 'data-i18n': 'calibrate.standardAir' }),
+            el('th', { scope: 'col', 'data-i18n': 'calibrate.learnedAir' }),
+          ]),
+        ]),
         el('tbody'),
       ]),
-      el('label', { className: 'calibrate-pick', htmlFor: 'calibrate-flight', 'data-i18n': 'calibrate.pick' }),
+      el('label', {
+        className: 'calibrate-pick',
+        htmlFor: 'calibrate-flight',
+        'data-i18n': 'calibrate.pick',
+      }),
       el('select', { id: 'calibrate-flight' }),
       el('canvas', { id: 'calibrate-chart', role: 'img' }),
       el('fieldset', { className: 'calibrate-model' }, [
@@ -102,14 +137,19 @@ function comparisonRow(flights, role) {
     const spin = offBy(group, side, 'spin_rad_s');
     const lines = [t('calibrate.cm', { cm: 100 * offBy(group, side, 'height_m') })];
     if (Number.isFinite(spin)) lines.push(t('calibrate.radS', { spin }));
-    return el('td', {}, lines.map((text) => el('span', {}, text)));
+    return el(
+      'td',
+      {},
+      lines.map((text) => el('span', {}, text)),
+    );
   });
   return el('tr', {}, [el('th', { scope: 'row' }, tCount(`calibrate.row.${role}`, group.length)), ...cells]);
 }
 
 // the file among those picked that holds the flights; the others are designs it may name
 function splitPicked(files) {
-  const flights = files.find((f) => /\.csv$/i.test(f.name) || /\.flights\.json$/i.test(f.name)) ??
+  const flights =
+    files.find((f) => /\.csv$/i.test(f.name) || /\.flights\.json$/i.test(f.name)) ??
     (files.length === 1 ? files[0] : null);
   if (!flights) throw new Error(t('calibrate.pickFlights'));
   return { flights, designs: files.filter((f) => f !== flights) };
@@ -126,7 +166,7 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
   const $ = (id) => slot.querySelector(`#calibrate-${id}`);
   const chart = createCalibrateChart($('chart'));
   const state = { loaded: null, result: null, using: 'standard', running: false };
-  let run = null;  // { centers, cancel: Int32Array | null, started_ms } while a fit is under way
+  let run = null; // { centers, cancel: Int32Array | null, started_ms } while a fit is under way
 
   // --- loading --------------------------------------------------------------------------
 
@@ -151,7 +191,9 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
     const { label, set } = state.loaded;
     const learn = set.flights.filter((f) => f.role === 'training').length;
     const loaded = tCount('calibrate.loaded', set.flights.length, {
-      name: set.name || label, learn, check: set.flights.length - learn,
+      name: set.name || label,
+      learn,
+      check: set.flights.length - learn,
     });
     const sentences = set.synthetic ? [loaded, t('calibrate.synthetic')] : [loaded];
     $('loaded').replaceChildren(...sentences.flatMap((text, i) => [i ? ' ' : '', el('span', {}, text)]));
@@ -185,7 +227,10 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
       if (!file) throw new Error(t('calibrate.needsDesign', { path }));
       return await file.text();
     };
-    await load(picked.flights.name, await picked.flights.text(), { csv: /\.csv$/i.test(picked.flights.name), loadDesign });
+    await load(picked.flights.name, await picked.flights.text(), {
+      csv: /\.csv$/i.test(picked.flights.name),
+      loadDesign,
+    });
   }
 
   // --- the fit in the worker ------------------------------------------------------------
@@ -215,7 +260,10 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
       $('progress').value = reply.fraction;
       if (!run.cancel || Atomics.load(run.cancel, 0) === 0) {
         $('stage').textContent = t('calibrate.stage', {
-          part: reply.centers, parts: run.centers, tries: reply.evaluations, error: reply.misfit.toPrecision(2),
+          part: reply.centers,
+          parts: run.centers,
+          tries: reply.evaluations,
+          error: reply.misfit.toPrecision(2),
         });
       }
     } else if (reply.type === 'done') {
@@ -282,7 +330,8 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
     onFit(state.result);
     // the session keeps the model it uses; a newer learned one replaces an older one in use
     if (state.using === 'learned') useModel('learned', { quiet: true });
-    const how = result.cancelled ? tCount('calibrate.stoppedEarly', result.centers)
+    const how = result.cancelled
+      ? tCount('calibrate.stoppedEarly', result.centers)
       : t('calibrate.learned', { seconds, digits: 1 });
     const next = t(state.using === 'learned' ? 'calibrate.usedNow' : 'calibrate.chooseLearned');
     messages.note([how, next]);
@@ -291,11 +340,15 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
   // the comparison table and the flight menu, in the current language
   function showResult() {
     const { flights } = state.result;
-    $('summary').tBodies[0].replaceChildren(...['training', 'validation']
-      .map((role) => comparisonRow(flights, role)).filter(Boolean));
+    $('summary').tBodies[0].replaceChildren(
+      ...['training', 'validation'].map((role) => comparisonRow(flights, role)).filter(Boolean),
+    );
     const chosen = $('flight').value;
-    $('flight').replaceChildren(...flights.map((f, i) =>
-      new Option(t(`calibrate.flightOption.${f.role}`, { name: f.name }), String(i))));
+    $('flight').replaceChildren(
+      ...flights.map(
+        (f, i) => new Option(t(`calibrate.flightOption.${f.role}`, { name: f.name }), String(i)),
+      ),
+    );
     if (chosen) $('flight').value = chosen;
     showFlight();
   }
@@ -337,7 +390,9 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
   $('cancel').addEventListener('click', cancel);
   $('flight').addEventListener('change', showFlight);
   for (const radio of slot.querySelectorAll('input[name=calibrate-model]')) {
-    radio.addEventListener('change', () => { if (radio.checked) useModel(radio.value); });
+    radio.addEventListener('change', () => {
+      if (radio.checked) useModel(radio.value);
+    });
   }
   $('download').addEventListener('click', () => {
     download('learned-air.aero.json', state.result.aero + '\n');
@@ -359,7 +414,13 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
       // until the user downloads or forgets it
       messages.problem(t('designs.aeroBroken', { reason: messageOf(err) }), [
         { label: t('designs.downloadBroken'), run: () => download('learned-air-model.aero.json', kept) },
-        { label: t('designs.forgetAero'), run: () => { forgetLearnedAero(); messages.clear(); } },
+        {
+          label: t('designs.forgetAero'),
+          run: () => {
+            forgetLearnedAero();
+            messages.clear();
+          },
+        },
       ]);
     }
   }

@@ -12,11 +12,20 @@ const joinPage = new URL('../../class/join.html', import.meta.url).href;
 /// whether this is a class server (send() is null when it is not).
 export async function createClassSubmit({ slot, history, messages }) {
   if (!(await isClassServer())) return { send: null };
-  const button = translated(el('button', { type: 'button', id: 'send-to-class' }), { text: 'classroom.send', title: 'classroom.sendTitle' });
+  const button = translated(el('button', { type: 'button', id: 'send-to-class' }), {
+    text: 'classroom.send',
+    title: 'classroom.sendTitle',
+  });
   slot.append(button);
-  const askToJoin = () => messages.problem(t('classroom.joinFirst'), [
-    { label: t('classroom.joinNow'), run: () => { location.href = joinPage; } },
-  ]);
+  const askToJoin = () =>
+    messages.problem(t('classroom.joinFirst'), [
+      {
+        label: t('classroom.joinNow'),
+        run: () => {
+          location.href = joinPage;
+        },
+      },
+    ]);
 
   async function send() {
     const member = membership();
@@ -31,10 +40,10 @@ export async function createClassSubmit({ slot, history, messages }) {
       messages.note(t('classroom.sent', { time: out.flight_time_s.toFixed(2) }));
     } catch (err) {
       if (err.status === 401) {
-        forget();  // the class was started again from a new database
+        forget(); // the class was started again from a new database
         askToJoin();
       } else if (err.status === 404 && member.entry_id) {
-        remember({ ...member, entry_id: null });  // the teacher removed it: send it anew
+        remember({ ...member, entry_id: null }); // the teacher removed it: send it anew
         await send();
       } else {
         messages.problem(t('classroom.problem', { reason: err.message }));

@@ -22,7 +22,10 @@ function plainWords(text) {
 /// parts: { slot (element), bamboo (may be null), history, messages }.
 /// Returns { open(), close(), run(kind) -> Promise } (kind: wings, joint, sheet, print).
 export function createExport({ slot, bamboo, history, messages }) {
-  const button = translated(el('button', { type: 'button', id: 'export' }), { text: 'export.button', title: 'export.buttonTitle' });
+  const button = translated(el('button', { type: 'button', id: 'export' }), {
+    text: 'export.button',
+    title: 'export.buttonTitle',
+  });
   button.setAttribute('aria-haspopup', 'menu');
   button.setAttribute('aria-expanded', 'false');
   button.setAttribute('aria-controls', 'export-menu');
@@ -32,8 +35,10 @@ export function createExport({ slot, bamboo, history, messages }) {
 
   const kinds = ['wings', 'joint', 'sheet', 'print'];
   const items = kinds.map((kind) => {
-    const item = translated(el('button', { type: 'button', id: `export-${kind}`, tabIndex: -1 }),
-      { text: `export.${kind}`, title: `export.${kind}Title` });
+    const item = translated(el('button', { type: 'button', id: `export-${kind}`, tabIndex: -1 }), {
+      text: `export.${kind}`,
+      title: `export.${kind}Title`,
+    });
     item.setAttribute('role', 'menuitem');
     item.addEventListener('click', () => {
       close();
@@ -45,8 +50,10 @@ export function createExport({ slot, bamboo, history, messages }) {
   // the paper choice: two radio items that keep the menu open
   let paper = loadPaper();
   const papers = kPapers.map((size) => {
-    const item = translated(el('button', { type: 'button', id: `export-paper-${size}`, className: 'export-paper', tabIndex: -1 }),
-      { text: `export.paper.${size}`, title: 'export.paperTitle' });
+    const item = translated(
+      el('button', { type: 'button', id: `export-paper-${size}`, className: 'export-paper', tabIndex: -1 }),
+      { text: `export.paper.${size}`, title: 'export.paperTitle' },
+    );
     item.setAttribute('role', 'menuitemradio');
     item.addEventListener('click', () => choosePaper(size));
     return item;
@@ -60,14 +67,17 @@ export function createExport({ slot, bamboo, history, messages }) {
   const paperRow = el('div', { className: 'export-paper-row' });
   paperRow.setAttribute('role', 'group');
   translated(paperRow, { 'aria-label': 'export.paperGroup' });
-  paperRow.append(translated(el('span', { className: 'export-paper-label' }), { text: 'export.paperLabel' }), ...papers);
+  paperRow.append(
+    translated(el('span', { className: 'export-paper-label' }), { text: 'export.paperLabel' }),
+    ...papers,
+  );
   items.push(...papers);
   menu.append(...items.slice(0, kinds.length), paperRow);
   const wrap = el('div', { className: 'export-wrap' });
   wrap.append(button, menu);
   slot.append(wrap);
 
-  let manifold = null;  // Promise of the loaded manifold-3d module
+  let manifold = null; // Promise of the loaded manifold-3d module
   let busy = false;
 
   function open(focusIndex = 0) {
@@ -112,13 +122,16 @@ export function createExport({ slot, bamboo, history, messages }) {
   const baseName = (design) => fileNameFor(design).replace(/\.bamboo\.json$/, '');
 
   async function jointStl(design) {
-    const plan = bamboo.jointPlan(design);  // throws when the slots would intersect
-    manifold ??= import('../../lib/joint.mjs').then(async (joint) => ({ joint, wasm: await joint.loadManifold(kManifoldUrl) }));
+    const plan = bamboo.jointPlan(design); // throws when the slots would intersect
+    manifold ??= import('../../lib/joint.mjs').then(async (joint) => ({
+      joint,
+      wasm: await joint.loadManifold(kManifoldUrl),
+    }));
     let loaded;
     try {
       loaded = await manifold;
     } catch (err) {
-      manifold = null;  // the next click tries again
+      manifold = null; // the next click tries again
       throw new Error(`the 3D geometry library could not be loaded (${messageOf(err)})`, { cause: err });
     }
     const { joint, wasm } = loaded;
@@ -155,7 +168,9 @@ export function createExport({ slot, bamboo, history, messages }) {
       return `${name}-build-sheet.svg`;
     }
     const files = {};
-    sheet.pages.forEach((text, i) => { files[`${name}-build-sheet-${i + 1}-of-${count}.svg`] = new TextEncoder().encode(text); });
+    sheet.pages.forEach((text, i) => {
+      files[`${name}-build-sheet-${i + 1}-of-${count}.svg`] = new TextEncoder().encode(text);
+    });
     download(`${name}-build-sheet.zip`, zipSync(files, { level: 6 }), 'application/zip');
     return `${name}-build-sheet.zip`;
   }
@@ -168,7 +183,9 @@ export function createExport({ slot, bamboo, history, messages }) {
       return;
     }
     busy = true;
-    items.forEach((item) => { item.disabled = true; });
+    items.forEach((item) => {
+      item.disabled = true;
+    });
     const name = baseName(design);
     try {
       if (kind === 'wings') {
@@ -177,12 +194,20 @@ export function createExport({ slot, bamboo, history, messages }) {
       } else if (kind === 'sheet') {
         const sheet = bamboo.buildSheet(design, { paper, language: language() });
         const file = downloadSheet(sheet, name);
-        messages.note(t(sheet.pages.length === 1 ? 'export.savedSheet' : 'export.savedSheetPages',
-          { file, pages: sheet.pages.length }));
+        messages.note(
+          t(sheet.pages.length === 1 ? 'export.savedSheet' : 'export.savedSheetPages', {
+            file,
+            pages: sheet.pages.length,
+          }),
+        );
       } else if (kind === 'print') {
         const sheet = bamboo.buildSheet(design, { paper, language: language() });
         printSheet(sheet, design);
-        messages.note(t(sheet.pages.length === 1 ? 'export.printOpened' : 'export.printOpenedPages', { pages: sheet.pages.length }));
+        messages.note(
+          t(sheet.pages.length === 1 ? 'export.printOpened' : 'export.printOpenedPages', {
+            pages: sheet.pages.length,
+          }),
+        );
       } else if (kind === 'joint') {
         messages.note(t('export.makingJoint'));
         const stl = await jointStl(design);
@@ -193,7 +218,9 @@ export function createExport({ slot, bamboo, history, messages }) {
       messages.problem(t(`export.${kind}Failed`), [], plainWords(messageOf(err)));
     } finally {
       busy = false;
-      items.forEach((item) => { item.disabled = false; });
+      items.forEach((item) => {
+        item.disabled = false;
+      });
     }
   }
 

@@ -35,7 +35,7 @@ export function createGuide({ host, wings, flyButton, firstVisit }) {
   card.append(stepLine, text, skip);
   host.before(card);
 
-  let step = 0;  // 0: not showing; 1-3: the step; 4: done
+  let step = 0; // 0: not showing; 1-3: the step; 4: done
   let flown = false;
 
   function render() {
@@ -73,5 +73,11 @@ export function createGuide({ host, wings, flyButton, firstVisit }) {
     update();
   });
   if (firstVisit && !remembered()) start();
-  return { start, update, get step() { return step; } };
+  return {
+    start,
+    update,
+    get step() {
+      return step;
+    },
+  };
 }

@@ -16,9 +16,14 @@ export function createHelp(slot, { onGuide }) {
   const title = translated(el('h2', { id: 'help-title' }), { text: 'help.title' });
   const list = el('dl', { className: 'help-list' });
   for (const topic of kTopics) {
-    list.append(translated(el('dt'), { text: `help.${topic}` }), translated(el('dd'), { text: `help.${topic}Text` }));
+    list.append(
+      translated(el('dt'), { text: `help.${topic}` }),
+      translated(el('dd'), { text: `help.${topic}Text` }),
+    );
   }
-  const guide = translated(el('button', { type: 'button', id: 'help-guide', className: 'primary' }), { text: 'help.guide' });
+  const guide = translated(el('button', { type: 'button', id: 'help-guide', className: 'primary' }), {
+    text: 'help.guide',
+  });
   const close = translated(el('button', { type: 'button', id: 'help-close' }), { text: 'help.close' });
   const row = el('div', { className: 'button-row' });
   row.append(guide, close);

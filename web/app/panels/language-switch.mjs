@@ -10,7 +10,7 @@ export function createLanguageSwitch(slot) {
   translated(select, { 'aria-label': 'app.language', title: 'app.language' });
   for (const { lang, name } of kLanguages) {
     const option = new Option(name, lang, false, lang === language());
-    option.lang = lang;  // a screen reader reads 日本語 in Japanese
+    option.lang = lang; // a screen reader reads 日本語 in Japanese
     select.append(option);
   }
   select.addEventListener('change', () => setLanguage(select.value));

@@ -10,7 +10,7 @@ import { createNumberControl } from './number-control.mjs';
 
 const kTwoPi = 2 * Math.PI;
 export const kPaperLaunch = Object.freeze({ spin_rad_s: 160, height_m: 1.5, tilt_deg: 5 });
-const kPresets = { gentle: 15, strong: 30 };  // turns a second of a hand spin
+const kPresets = { gentle: 15, strong: 30 }; // turns a second of a hand spin
 
 const launchOf = (design) => ({ ...kPaperLaunch, ...(design.launch ?? {}) });
 
@@ -25,19 +25,33 @@ export function createLaunchControl(slot, app) {
   slot.append(box);
 
   const edit = (key) => (d, v) => setField(d, ['launch'], { ...launchOf(d), [key]: v });
-  const control = (key, options) => createNumberControl(controls, {
-    ...options,
-    onPreview: (v) => app.preview(edit(key)(app.committed(), v)),
-    onCommit: (v) => app.commit(edit(key)(app.committed(), v)),
-  });
+  const control = (key, options) =>
+    createNumberControl(controls, {
+      ...options,
+      onPreview: (v) => app.preview(edit(key)(app.committed(), v)),
+      onCommit: (v) => app.commit(edit(key)(app.committed(), v)),
+    });
   const spin = control('spin_rad_s', {
-    label: 'launch.spin', unit: 'units.turnsPerSecond', min: 5, max: 50, step: 0.5,
-    toShown: (w) => w / kTwoPi, fromShown: (turns) => turns * kTwoPi,
+    label: 'launch.spin',
+    unit: 'units.turnsPerSecond',
+    min: 5,
+    max: 50,
+    step: 0.5,
+    toShown: (w) => w / kTwoPi,
+    fromShown: (turns) => turns * kTwoPi,
   });
-  const height = control('height_m', { label: 'launch.height', unit: 'units.m', min: 0.3, max: 3, step: 0.1 });
+  const height = control('height_m', {
+    label: 'launch.height',
+    unit: 'units.m',
+    min: 0.3,
+    max: 3,
+    step: 0.1,
+  });
   const tilt = control('tilt_deg', { label: 'launch.tilt', unit: 'units.deg', min: 0, max: 30, step: 1 });
   for (const [name, turns] of Object.entries(kPresets)) {
-    const button = translated(el('button', { type: 'button', id: `launch-${name}` }), { text: `launch.${name}` });
+    const button = translated(el('button', { type: 'button', id: `launch-${name}` }), {
+      text: `launch.${name}`,
+    });
     button.addEventListener('click', () => app.commit(edit('spin_rad_s')(app.committed(), turns * kTwoPi)));
     presets.append(button);
   }
@@ -50,10 +64,13 @@ export function createLaunchControl(slot, app) {
       tilt.set(launch.tilt_deg);
       const turns = launch.spin_rad_s / kTwoPi;
       summary.textContent = t('launch.summary', {
-        height: formatNumber(launch.height_m, 1), turns: formatNumber(turns, 0), tilt: formatNumber(launch.tilt_deg, 0),
+        height: formatNumber(launch.height_m, 1),
+        turns: formatNumber(turns, 0),
+        tilt: formatNumber(launch.tilt_deg, 0),
       });
       rates.textContent = t('launch.rates', {
-        rad_s: formatNumber(launch.spin_rad_s, 0), rpm: formatNumber(turns * 60, 0),
+        rad_s: formatNumber(launch.spin_rad_s, 0),
+        rpm: formatNumber(turns * 60, 0),
       });
     },
   };

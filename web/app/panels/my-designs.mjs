@@ -36,12 +36,15 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
   let store = null;
   let currentId = null;
   let saving = Promise.resolve();
-  let pending = null;        // the latest design waiting to be written
+  let pending = null; // the latest design waiting to be written
   let warnedFailure = false; // one message per run of failures, not one per edit
-  let lastDeleted = null;    // offered back by Undo until the next delete
+  let lastDeleted = null; // offered back by Undo until the next delete
   const status = el('p', { className: 'dialog-status', role: 'status' });
 
-  const button = translated(el('button', { type: 'button', id: 'my-designs' }), { text: 'designs.button', title: 'designs.buttonTitle' });
+  const button = translated(el('button', { type: 'button', id: 'my-designs' }), {
+    text: 'designs.button',
+    title: 'designs.buttonTitle',
+  });
   const dialog = el('dialog', { id: 'my-designs-dialog', className: 'my-designs' });
   dialog.setAttribute('aria-labelledby', 'my-designs-title');
   slot.append(button, dialog);
@@ -60,7 +63,14 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
   }
 
   function entryFor(design, id = newDesignId(), created_ms = Date.now()) {
-    return { id, name: design.name || t('designs.unnamed'), design, flight: flightOf(design), created_ms, updated_ms: Date.now() };
+    return {
+      id,
+      name: design.name || t('designs.unnamed'),
+      design,
+      flight: flightOf(design),
+      created_ms,
+      updated_ms: Date.now(),
+    };
   }
 
   function saveFailed(err, design) {
@@ -105,7 +115,10 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
     const newest = copies.at(-1);
     if (!newest) return;
     messages.problem(t('designs.brokenKept', { reason, count: copies.length }), [
-      { label: t('designs.downloadBroken'), run: () => copies.forEach((c, i) => download(`recovered-${i + 1}.bamboo.json`, c.text)) },
+      {
+        label: t('designs.downloadBroken'),
+        run: () => copies.forEach((c, i) => download(`recovered-${i + 1}.bamboo.json`, c.text)),
+      },
     ]);
   }
 
@@ -122,10 +135,10 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
     // ask the browser not to clear the designs when space runs low; a refusal changes nothing
     navigator.storage?.persist?.().catch(() => {});
     try {
-      const { migrated, brokenReason } = await migrateOldAutosave() ?? {};
+      const { migrated, brokenReason } = (await migrateOldAutosave()) ?? {};
       if (brokenReason) await offerBrokenCopies(brokenReason);
-      currentId = migrated?.id ?? await store.getMeta('current');
-      const current = currentId && await store.get(currentId);
+      currentId = migrated?.id ?? (await store.getMeta('current'));
+      const current = currentId && (await store.get(currentId));
       if (current) {
         try {
           const design = parse(current.design);
@@ -157,18 +170,20 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
   function save(design) {
     if (!store || !currentId) return saving;
     pending = design;
-    saving = saving.then(async () => {
-      if (!pending) return;
-      const next = pending;
-      pending = null;
-      const old = await store.get(currentId);
-      try {
-        await store.put(entryFor(next, currentId, old?.created_ms));
-        warnedFailure = false;
-      } catch (err) {
-        saveFailed(err, next);
-      }
-    }).catch((err) => saveFailed(err, design));
+    saving = saving
+      .then(async () => {
+        if (!pending) return;
+        const next = pending;
+        pending = null;
+        const old = await store.get(currentId);
+        try {
+          await store.put(entryFor(next, currentId, old?.created_ms));
+          warnedFailure = false;
+        } catch (err) {
+          saveFailed(err, next);
+        }
+      })
+      .catch((err) => saveFailed(err, design));
     return saving;
   }
 
@@ -243,7 +258,16 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
   }
 
   function exportAll(entries) {
-    const list = { format: kListFormat, version: 1, designs: entries.map(({ name, design, created_ms, updated_ms }) => ({ name, design, created_ms, updated_ms })) };
+    const list = {
+      format: kListFormat,
+      version: 1,
+      designs: entries.map(({ name, design, created_ms, updated_ms }) => ({
+        name,
+        design,
+        created_ms,
+        updated_ms,
+      })),
+    };
     download('my-bamboo-copters.json', JSON.stringify(list, null, 1) + '\n');
     say(t('designs.exported', { count: entries.length }));
   }
@@ -257,7 +281,7 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
       say(t('designs.importBad', { name: file.name, reason: err.message }));
       return;
     }
-    const items = list?.format === kListFormat ? list.designs ?? [] : [{ design: list }];
+    const items = list?.format === kListFormat ? (list.designs ?? []) : [{ design: list }];
     let added = 0;
     let skipped = 0;
     for (const item of items) {
@@ -283,9 +307,12 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
     const item = el('li', { className: editing ? 'design-row editing' : 'design-row' });
     item.dataset.id = entry.id;
     const info = el('div', { className: 'design-info' });
-    info.append(el('strong', { className: 'design-name' }, entry.name),
-      el('span', { className: 'design-flight' }, flightText(entry.flight)));
-    if (editing) info.append(translated(el('span', { className: 'design-editing' }), { text: 'designs.editingNow' }));
+    info.append(
+      el('strong', { className: 'design-name' }, entry.name),
+      el('span', { className: 'design-flight' }, flightText(entry.flight)),
+    );
+    if (editing)
+      info.append(translated(el('span', { className: 'design-editing' }), { text: 'designs.editingNow' }));
     const actions = el('div', { className: 'design-actions' });
     const action = (name, run) => {
       const b = el('button', { type: 'button', className: `design-${name}` }, t(`designs.${name}`));
@@ -302,16 +329,30 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
 
   async function render() {
     const entries = await store.list();
-    const close = translated(el('button', { type: 'button', className: 'dialog-close' }), { text: 'designs.close' });
+    const close = translated(el('button', { type: 'button', className: 'dialog-close' }), {
+      text: 'designs.close',
+    });
     close.addEventListener('click', () => dialog.close());
     const fresh = translated(el('button', { type: 'button', id: 'my-designs-new' }), { text: 'designs.new' });
-    fresh.addEventListener('click', async () => { await saving; onOpen(await startNew(newDesign())); dialog.close(); });
-    const exporter = translated(el('button', { type: 'button', id: 'my-designs-export' }), { text: 'designs.exportAll' });
+    fresh.addEventListener('click', async () => {
+      await saving;
+      onOpen(await startNew(newDesign()));
+      dialog.close();
+    });
+    const exporter = translated(el('button', { type: 'button', id: 'my-designs-export' }), {
+      text: 'designs.exportAll',
+    });
     exporter.addEventListener('click', () => exportAll(entries));
     const picker = el('input', { type: 'file', accept: '.json,application/json', hidden: true });
     translated(picker, { 'aria-label': 'designs.importAll' });
-    picker.addEventListener('change', () => { const f = picker.files[0]; picker.value = ''; if (f) importFile(f); });
-    const importer = translated(el('button', { type: 'button', id: 'my-designs-import' }), { text: 'designs.importAll' });
+    picker.addEventListener('change', () => {
+      const f = picker.files[0];
+      picker.value = '';
+      if (f) importFile(f);
+    });
+    const importer = translated(el('button', { type: 'button', id: 'my-designs-import' }), {
+      text: 'designs.importAll',
+    });
     importer.addEventListener('click', () => picker.click());
     const head = el('div', { className: 'dialog-head' });
     head.append(translated(el('h2', { id: 'my-designs-title' }), { text: 'designs.title' }), close);
@@ -319,12 +360,21 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
     tools.append(fresh, exporter, importer, picker);
     const list = el('ul', { className: 'design-list' });
     list.append(...entries.map((entry) => row(entry, entries)));
-    const undo = el('button', { type: 'button', id: 'my-designs-undo', hidden: !lastDeleted },
-      t('designs.undoDelete'));
+    const undo = el(
+      'button',
+      { type: 'button', id: 'my-designs-undo', hidden: !lastDeleted },
+      t('designs.undoDelete'),
+    );
     undo.addEventListener('click', undoDelete);
     const statusRow = el('div', { className: 'dialog-status-row' });
     statusRow.append(status, undo);
-    dialog.replaceChildren(head, translated(el('p', { className: 'hint' }), { text: 'designs.where' }), tools, statusRow, list);
+    dialog.replaceChildren(
+      head,
+      translated(el('p', { className: 'hint' }), { text: 'designs.where' }),
+      tools,
+      statusRow,
+      list,
+    );
   }
 
   async function show() {
@@ -335,11 +385,16 @@ export function createMyDesigns({ slot, bamboo, messages, parse, newDesign, onOp
   }
 
   return {
-    restore, save, addAndOpen, show,
+    restore,
+    save,
+    addAndOpen,
+    show,
     /// the list as plain data, for the tests
     list: () => store?.list() ?? Promise.resolve([]),
     brokenCopies: () => store?.brokenCopies() ?? Promise.resolve([]),
-    get currentId() { return currentId; },
+    get currentId() {
+      return currentId;
+    },
     flushed: () => saving,
   };
 }

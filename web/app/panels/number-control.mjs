@@ -12,10 +12,23 @@ let nextId = 0;
 /// messages/panel.mjs ('units.mm'); `${unit}.words` is how a screen reader says it. `field`
 /// names the design field it edits (data-field, so that Optimize can light up the sliders it
 /// changed).
-export function createNumberControl(parent, {
-  label, unit, min, max, step, hint = '', title = '', toShown = (v) => v, fromShown = (v) => v,
-  onPreview, onCommit, field = '',
-}) {
+export function createNumberControl(
+  parent,
+  {
+    label,
+    unit,
+    min,
+    max,
+    step,
+    hint = '',
+    title = '',
+    toShown = (v) => v,
+    fromShown = (v) => v,
+    onPreview,
+    onCommit,
+    field = '',
+  },
+) {
   const id = `control-${nextId++}`;
   const root = el('div', { className: 'number-control' });
   if (field) root.dataset.field = field;

@@ -31,15 +31,23 @@ function changes(before, after) {
   const [fromAngles, toAngles] = [angle(before), angle(after)];
   const tiltTogether = n > 1 && same(fromAngles) && same(toAngles) && fromAngles[0] !== toAngles[0];
   if (tiltTogether) {
-    out.push({ field: 'mounting_angle_deg', message: n === 2 ? 'optimize.change.tilt_both' : 'optimize.change.tilt_all',
-      params: { from: written(fromAngles[0]), to: written(toAngles[0]) } });
+    out.push({
+      field: 'mounting_angle_deg',
+      message: n === 2 ? 'optimize.change.tilt_both' : 'optimize.change.tilt_all',
+      params: { from: written(fromAngles[0]), to: written(toAngles[0]) },
+    });
   }
   for (const field of kWingFields) {
     if (tiltTogether && field.key === 'mounting_angle_deg') continue;
     before.wings.forEach((w, j) => {
       const from = field.shown(w[field.key] ?? 1);
       const to = field.shown(after.wings[j][field.key] ?? 1);
-      if (from !== to) out.push({ field: field.key, message: field.message, params: { wing: j + 1, from: written(from), to: written(to) } });
+      if (from !== to)
+        out.push({
+          field: field.key,
+          message: field.message,
+          params: { wing: j + 1, from: written(from), to: written(to) },
+        });
     });
   }
   const copter = [
@@ -55,7 +63,9 @@ function changes(before, after) {
 
 /// The sentence of changes ('' when nothing visible changed), first letter upper case.
 export function describeChanges(before, after) {
-  const text = changes(before, after).map((c) => t(c.message, c.params)).join(t('optimize.list_separator'));
+  const text = changes(before, after)
+    .map((c) => t(c.message, c.params))
+    .join(t('optimize.list_separator'));
   return text.charAt(0).toUpperCase() + text.slice(1);
 }
 
@@ -66,14 +76,22 @@ export function changedFields(before, after) {
 
 /// The sentence of what the flight gained; flights as the worker sends them.
 export function describeGain(before, after) {
-  const s = (x) => formatNumber(x, 1);   // seconds aloft
-  const m = (x) => formatNumber(x, 2);   // metres, and the moment it tipped over
+  const s = (x) => formatNumber(x, 1); // seconds aloft
+  const m = (x) => formatNumber(x, 2); // metres, and the moment it tipped over
   if (after.failed) {
     return t('optimize.gain.still_failing', { from: m(before.failure_time_s), to: m(after.failure_time_s) });
   }
   if (before.failed) {
-    return t('optimize.gain.was_failing', { from: m(before.failure_time_s), to: s(after.flight_time_s), to_height: m(after.max_height_m) });
+    return t('optimize.gain.was_failing', {
+      from: m(before.failure_time_s),
+      to: s(after.flight_time_s),
+      to_height: m(after.max_height_m),
+    });
   }
-  return t('optimize.gain.flies', { from: s(before.flight_time_s), to: s(after.flight_time_s),
-    from_height: m(before.max_height_m), to_height: m(after.max_height_m) });
+  return t('optimize.gain.flies', {
+    from: s(before.flight_time_s),
+    to: s(after.flight_time_s),
+    from_height: m(before.max_height_m),
+    to_height: m(after.max_height_m),
+  });
 }

@@ -24,34 +24,55 @@ const kHighlight_ms = 2500;
 /// worker (its lifecycle, for tests) }.
 export function createOptimize({ slot, bamboo, history, commit, messages, inflow = () => true }) {
   // the static words are marked with translated() so that a language switch re-fills them
-  const button = translated(el('button', { type: 'button', id: 'optimize', className: 'primary' }),
-    { text: 'optimize.button', title: 'optimize.button_title' });
+  const button = translated(el('button', { type: 'button', id: 'optimize', className: 'primary' }), {
+    text: 'optimize.button',
+    title: 'optimize.button_title',
+  });
 
   // its settings fold under a small ▾ beside it, so the toolbar stays one row on a laptop:
   // higher <-> longer (the weight of climb against time aloft, 0.5 in the middle) and the goal
-  const prefer = translated(el('input', { type: 'range', id: 'optimize-prefer', min: 0, max: 1, step: 0.05, value: 0.5 }),
-    { 'aria-label': 'optimize.prefer_label' });
+  const prefer = translated(
+    el('input', { type: 'range', id: 'optimize-prefer', min: 0, max: 1, step: 0.05, value: 0.5 }),
+    { 'aria-label': 'optimize.prefer_label' },
+  );
   const preferBox = el('label', { className: 'optimize-prefer' });
-  preferBox.append(translated(el('span'), { text: 'optimize.longer' }), prefer,
-    translated(el('span'), { text: 'optimize.higher' }));
+  preferBox.append(
+    translated(el('span'), { text: 'optimize.longer' }),
+    prefer,
+    translated(el('span'), { text: 'optimize.higher' }),
+  );
 
   const goal = el('select', { id: 'optimize-goal' });
-  goal.append(translated(new Option('', 'flight'), { text: 'optimize.goal_flight' }),
-    translated(new Option('', 'paper'), { text: 'optimize.goal_paper' }));
+  goal.append(
+    translated(new Option('', 'flight'), { text: 'optimize.goal_flight' }),
+    translated(new Option('', 'paper'), { text: 'optimize.goal_paper' }),
+  );
   const goalLabel = el('label', { className: 'select-label' });
   goalLabel.append(translated(el('span'), { text: 'optimize.goal_label' }), goal);
   const advanced = el('details', { className: 'optimize-advanced', id: 'optimize-advanced' });
   const settings = el('div', { className: 'optimize-settings' });
-  settings.append(translated(el('p', { className: 'optimize-prefer-title' }), { text: 'optimize.prefer_label' }),
-    preferBox, goalLabel);
-  advanced.append(translated(el('summary', {}, '▾'), { 'aria-label': 'optimize.advanced', title: 'optimize.advanced' }), settings);
-  goal.addEventListener('change', () => { prefer.disabled = goal.value !== 'flight'; });
+  settings.append(
+    translated(el('p', { className: 'optimize-prefer-title' }), { text: 'optimize.prefer_label' }),
+    preferBox,
+    goalLabel,
+  );
+  advanced.append(
+    translated(el('summary', {}, '▾'), { 'aria-label': 'optimize.advanced', title: 'optimize.advanced' }),
+    settings,
+  );
+  goal.addEventListener('change', () => {
+    prefer.disabled = goal.value !== 'flight';
+  });
 
   const box = el('div', { className: 'optimize-progress', id: 'optimize-status', hidden: true });
-  const bar = translated(el('progress', { id: 'optimize-progress', max: 1, value: 0 }), { 'aria-label': 'optimize.progress_label' });
+  const bar = translated(el('progress', { id: 'optimize-progress', max: 1, value: 0 }), {
+    'aria-label': 'optimize.progress_label',
+  });
   const label = el('span', { id: 'optimize-stage', className: 'optimize-stage' });
   label.setAttribute('aria-live', 'polite');
-  const cancelButton = translated(el('button', { type: 'button', id: 'optimize-cancel' }), { text: 'optimize.cancel' });
+  const cancelButton = translated(el('button', { type: 'button', id: 'optimize-cancel' }), {
+    text: 'optimize.cancel',
+  });
   box.append(bar, label, cancelButton);
   slot.append(button, advanced, box);
 
@@ -60,14 +81,16 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
   const resultBox = el('div', { className: 'optimize-result', id: 'optimize-result', hidden: true });
   resultBox.setAttribute('role', 'status');
   const resultText = el('span', { id: 'optimize-result-text' });
-  const resultUndo = translated(el('button', { type: 'button', id: 'optimize-result-undo' }, '↶'),
-    { 'aria-label': 'optimize.undo_hint', title: 'optimize.undo_hint' });
+  const resultUndo = translated(el('button', { type: 'button', id: 'optimize-result-undo' }, '↶'), {
+    'aria-label': 'optimize.undo_hint',
+    title: 'optimize.undo_hint',
+  });
   resultUndo.addEventListener('click', () => history.undo());
   resultBox.append(resultText, resultUndo);
   slot.append(resultBox);
 
-  let run = null;       // { start: design object, cancel: Int32Array | null } while a run is under way
-  let compare = null;   // { design, before: flight } of the last applied result
+  let run = null; // { start: design object, cancel: Int32Array | null } while a run is under way
+  let compare = null; // { design, before: flight } of the last applied result
 
   function showRunning(on) {
     button.disabled = on;
@@ -94,7 +117,9 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
   function highlight(fields) {
     const nodes = [...fields].flatMap((f) => [...document.querySelectorAll(`[data-field="${f}"]`)]);
     for (const node of nodes) node.classList.add('changed-by-optimize');
-    setTimeout(() => { for (const node of nodes) node.classList.remove('changed-by-optimize'); }, kHighlight_ms);
+    setTimeout(() => {
+      for (const node of nodes) node.classList.remove('changed-by-optimize');
+    }, kHighlight_ms);
   }
 
   function apply(reply) {
@@ -110,17 +135,19 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
       messages.note(reply.cancelled ? t('optimize.cancelled') : t('optimize.nothing_changed'));
       return;
     }
-    if (!commit(reply.design)) return;  // commit says why
+    if (!commit(reply.design)) return; // commit says why
     const design = history.committed;
     let before;
     try {
       before = bamboo ? bamboo.simulate(start) : null;
     } catch {
-      before = null;  // the old flight is only a comparison
+      before = null; // the old flight is only a comparison
     }
-    compare = { design, before };  // the redraw the commit asked for comes on the next frame
+    compare = { design, before }; // the redraw the commit asked for comes on the next frame
     const stopped = reply.cancelled ? `${t('optimize.cancelled_kept')} ` : '';
-    resultText.textContent = stopped + t('optimize.result', { changes, gain: describeGain(reply.before.flight, reply.after.flight) });
+    resultText.textContent =
+      stopped +
+      t('optimize.result', { changes, gain: describeGain(reply.before.flight, reply.after.flight) });
     resultBox.hidden = false;
     highlight(changedFields(start, reply.design));
   }
@@ -131,9 +158,15 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
       bar.value = reply.fraction;
       if (run.cancel && Atomics.load(run.cancel, 0) !== 0) return;
       const stage = t(`optimize.stage.${reply.stage}`);
-      label.textContent = reply.time_aloft_s !== undefined
-        ? t('optimize.progress_best', { stage, time: reply.time_aloft_s, height: reply.max_height_m, digits: 2 })
-        : t('optimize.progress_cost', { stage, cost: reply.cost, digits: 3 });
+      label.textContent =
+        reply.time_aloft_s !== undefined
+          ? t('optimize.progress_best', {
+              stage,
+              time: reply.time_aloft_s,
+              height: reply.max_height_m,
+              digits: 2,
+            })
+          : t('optimize.progress_cost', { stage, cost: reply.cost, digits: 3 });
     } else if (reply.type === 'done') {
       apply(reply);
     } else if (reply.type === 'error') {
@@ -154,14 +187,24 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
       messages.problem(t('optimize.nothing_to_optimize'));
       return;
     }
-    run = { start: design, cancel: globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null };
+    run = {
+      start: design,
+      cancel: globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null,
+    };
     showRunning(true);
     label.textContent = t('optimize.starting');
     try {
       // the session's air model, so a learned one (Calibrate) is what the optimiser flies
       const aero = bamboo ? bamboo.aeroInfo().json : undefined;
-      jobs.post({ type: 'optimize', design, aero, goal: goal.value,
-        prefer_height: Number(prefer.value), inflow: inflow(), cancel: run.cancel });
+      jobs.post({
+        type: 'optimize',
+        design,
+        aero,
+        goal: goal.value,
+        prefer_height: Number(prefer.value),
+        inflow: inflow(),
+        cancel: run.cancel,
+      });
     } catch (err) {
       fail(messageOf(err));
     }
@@ -202,9 +245,18 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
         draw(flights, options) {
           const showing = comparing();
           resultBox.hidden = !(compare && history.current === compare.design);
-          const withBefore = showing && flights.length
-            ? [{ label: t('optimize.before_flight'), color: kBeforeColor, dashed: true, result: compare.before }, ...flights]
-            : flights;
+          const withBefore =
+            showing && flights.length
+              ? [
+                  {
+                    label: t('optimize.before_flight'),
+                    color: kBeforeColor,
+                    dashed: true,
+                    result: compare.before,
+                  },
+                  ...flights,
+                ]
+              : flights;
           inner.draw(withBefore, options);
         },
       };

@@ -14,30 +14,54 @@ export function createPanel(app) {
   const $ = (id) => document.getElementById(id);
 
   // each control edits the committed design (the state before the gesture)
-  const wingControl = (key, options, edit = (d, v) => setWingField(d, app.selected(), key, v)) => createNumberControl($('wing-controls'), {
-    ...options,
-    field: key,
-    onPreview: (v) => app.preview(edit(app.committed(), v)),
-    onCommit: (v) => app.commit(edit(app.committed(), v)),
-  });
-  const fieldControl = (parent, path, options, edit = (d, v) => setField(d, path, v)) => createNumberControl(parent, {
-    ...options,
-    field: path.join('.'),
-    onPreview: (v) => app.preview(edit(app.committed(), v)),
-    onCommit: (v) => app.commit(edit(app.committed(), v)),
-  });
+  const wingControl = (key, options, edit = (d, v) => setWingField(d, app.selected(), key, v)) =>
+    createNumberControl($('wing-controls'), {
+      ...options,
+      field: key,
+      onPreview: (v) => app.preview(edit(app.committed(), v)),
+      onCommit: (v) => app.commit(edit(app.committed(), v)),
+    });
+  const fieldControl = (parent, path, options, edit = (d, v) => setField(d, path, v)) =>
+    createNumberControl(parent, {
+      ...options,
+      field: path.join('.'),
+      onPreview: (v) => app.preview(edit(app.committed(), v)),
+      onCommit: (v) => app.commit(edit(app.committed(), v)),
+    });
 
   const wing = {
     direction: wingControl('mounting_direction_deg', {
-      label: 'panel.direction', title: 'panel.directionTitle', unit: 'units.deg', min: 0, max: 359, step: 1,
+      label: 'panel.direction',
+      title: 'panel.directionTitle',
+      unit: 'units.deg',
+      min: 0,
+      max: 359,
+      step: 1,
     }),
     angle: wingControl('mounting_angle_deg', {
-      label: 'panel.tilt', hint: 'panel.tiltHint', title: 'panel.tiltTitle', unit: 'units.deg', min: -60, max: 60, step: 0.5,
+      label: 'panel.tilt',
+      hint: 'panel.tiltHint',
+      title: 'panel.tiltTitle',
+      unit: 'units.deg',
+      min: -60,
+      max: 60,
+      step: 0.5,
     }),
-    scale: wingControl('scale', {
-      label: 'panel.size', hint: 'panel.sizeHint', title: 'panel.sizeTitle', unit: 'units.percent', min: 30, max: 300, step: 1,
-      toShown: (s) => s * 100, fromShown: (p) => p / 100,
-    }, (d, v) => setScaleOfCopies(d, app.selected(), v)),
+    scale: wingControl(
+      'scale',
+      {
+        label: 'panel.size',
+        hint: 'panel.sizeHint',
+        title: 'panel.sizeTitle',
+        unit: 'units.percent',
+        min: 30,
+        max: 300,
+        step: 1,
+        toShown: (s) => s * 100,
+        fromShown: (p) => p / 100,
+      },
+      (d, v) => setScaleOfCopies(d, app.selected(), v),
+    ),
   };
 
   // a shorter stick takes the wings down with it, so the design stays valid
@@ -47,25 +71,57 @@ export function createPanel(app) {
     return out;
   };
   const copter = {
-    length: fieldControl($('copter-controls'), ['stick', 'length_mm'], {
-      label: 'panel.stickLength', unit: 'units.mm', min: 40, max: 400, step: 1,
-    }, setStickLength),
+    length: fieldControl(
+      $('copter-controls'),
+      ['stick', 'length_mm'],
+      {
+        label: 'panel.stickLength',
+        unit: 'units.mm',
+        min: 40,
+        max: 400,
+        step: 1,
+      },
+      setStickLength,
+    ),
     height: fieldControl($('copter-controls'), ['wing_height_mm'], {
-      label: 'panel.wingHeight', hint: 'panel.wingHeightHint', unit: 'units.mm', min: 1, max: 200, step: 1,
+      label: 'panel.wingHeight',
+      hint: 'panel.wingHeightHint',
+      unit: 'units.mm',
+      min: 1,
+      max: 200,
+      step: 1,
     }),
   };
   const materials = {
     stickDiameter: fieldControl($('material-controls'), ['stick', 'diameter_mm'], {
-      label: 'panel.stickThickness', hint: 'panel.stickThicknessHint', unit: 'units.mm', min: 1, max: 12, step: 0.1,
+      label: 'panel.stickThickness',
+      hint: 'panel.stickThicknessHint',
+      unit: 'units.mm',
+      min: 1,
+      max: 12,
+      step: 0.1,
     }),
     stickDensity: fieldControl($('material-controls'), ['stick', 'density_kg_m3'], {
-      label: 'panel.stickDensity', unit: 'units.density', min: 100, max: 1500, step: 10,
+      label: 'panel.stickDensity',
+      unit: 'units.density',
+      min: 100,
+      max: 1500,
+      step: 10,
     }),
     boardThickness: fieldControl($('material-controls'), ['board', 'thickness_mm'], {
-      label: 'panel.boardThickness', unit: 'units.mm', min: 0.2, max: 10, step: 0.1,
+      label: 'panel.boardThickness',
+      unit: 'units.mm',
+      min: 0.2,
+      max: 10,
+      step: 0.1,
     }),
     boardDensity: fieldControl($('material-controls'), ['board', 'density_kg_m3'], {
-      label: 'panel.boardDensity', hint: 'panel.boardDensityHint', unit: 'units.density', min: 20, max: 1500, step: 5,
+      label: 'panel.boardDensity',
+      hint: 'panel.boardDensityHint',
+      unit: 'units.density',
+      min: 20,
+      max: 1500,
+      step: 5,
     }),
   };
 
@@ -77,12 +133,14 @@ export function createPanel(app) {
   function showWingList(design, selected) {
     const list = $('wing-list');
     if (list.children.length !== design.wings.length) {
-      list.replaceChildren(...design.wings.map((_, j) => {
-        const button = el('button', { type: 'button', className: 'wing-chip' });
-        button.style.setProperty('--chip', kWingColors[j % kWingColors.length]);
-        button.addEventListener('click', () => app.select(j));
-        return button;
-      }));
+      list.replaceChildren(
+        ...design.wings.map((_, j) => {
+          const button = el('button', { type: 'button', className: 'wing-chip' });
+          button.style.setProperty('--chip', kWingColors[j % kWingColors.length]);
+          button.addEventListener('click', () => app.select(j));
+          return button;
+        }),
+      );
     }
     [...list.children].forEach((button, j) => {
       button.textContent = t('panel.wingN', { n: j + 1 });
@@ -97,9 +155,7 @@ export function createPanel(app) {
       showWingList(design, selected);
       const w = design.wings[selected];
       $('no-wing-note').hidden = Boolean(w);
-      $('no-wing-note').textContent = design.wings.length
-        ? t('panel.chooseHint')
-        : t('panel.noWings');
+      $('no-wing-note').textContent = design.wings.length ? t('panel.chooseHint') : t('panel.noWings');
       for (const control of Object.values(wing)) control.setDisabled(!w);
       $('repeat-count').disabled = !w;
       $('size-copies').hidden = true;

@@ -18,15 +18,27 @@ export async function qrSvg(text, size_px = 220) {
   for (let row = 0; row < n; row++) {
     for (let col = 0; col < n; col++) if (modules.data[row * n + col]) d += `M${col + 4} ${row + 4}h1v1h-1z`;
   }
-  const svg = svgEl('svg', { viewBox: `0 0 ${n + 8} ${n + 8}`, width: size_px, height: size_px, role: 'img', class: 'qr-code' });
+  const svg = svgEl('svg', {
+    viewBox: `0 0 ${n + 8} ${n + 8}`,
+    width: size_px,
+    height: size_px,
+    role: 'img',
+    class: 'qr-code',
+  });
   translated(svg, { 'aria-label': 'share.qrLabel' });
-  svg.append(svgEl('rect', { width: n + 8, height: n + 8, fill: '#fff' }), svgEl('path', { d, fill: '#000' }));
+  svg.append(
+    svgEl('rect', { width: n + 8, height: n + 8, fill: '#fff' }),
+    svgEl('path', { d, fill: '#000' }),
+  );
   return svg;
 }
 
 /// parts: { slot (element), history, messages }. Returns { show() }.
 export function createShare({ slot, history, messages }) {
-  const button = translated(el('button', { type: 'button', id: 'share' }), { text: 'share.button', title: 'share.buttonTitle' });
+  const button = translated(el('button', { type: 'button', id: 'share' }), {
+    text: 'share.button',
+    title: 'share.buttonTitle',
+  });
   const dialog = el('dialog', { id: 'share-dialog', className: 'share-dialog' });
   dialog.setAttribute('aria-labelledby', 'share-title');
   slot.append(button, dialog);
@@ -44,7 +56,9 @@ export function createShare({ slot, history, messages }) {
     const field = el('input', { type: 'text', id: 'share-link', readOnly: true, value: link.url });
     translated(field, { 'aria-label': 'share.title' });
     field.addEventListener('focus', () => field.select());
-    const copy = translated(el('button', { type: 'button', id: 'share-copy', className: 'primary' }), { text: 'share.copy' });
+    const copy = translated(el('button', { type: 'button', id: 'share-copy', className: 'primary' }), {
+      text: 'share.copy',
+    });
     copy.addEventListener('click', async () => {
       try {
         await navigator.clipboard.writeText(link.url);
@@ -54,14 +68,21 @@ export function createShare({ slot, history, messages }) {
         messages.problem(t('share.copyFailed'));
       }
     });
-    const close = translated(el('button', { type: 'button', className: 'dialog-close' }), { text: 'share.close' });
+    const close = translated(el('button', { type: 'button', className: 'dialog-close' }), {
+      text: 'share.close',
+    });
     close.addEventListener('click', () => dialog.close());
     const head = el('div', { className: 'dialog-head' });
     head.append(translated(el('h2', { id: 'share-title' }), { text: 'share.title' }), close);
     const row = el('div', { className: 'button-row' });
     row.append(field, copy);
     const qrBox = el('div', { className: 'qr-box' });
-    dialog.replaceChildren(head, translated(el('p', { className: 'hint' }), { text: 'share.hint' }), row, qrBox);
+    dialog.replaceChildren(
+      head,
+      translated(el('p', { className: 'hint' }), { text: 'share.hint' }),
+      row,
+      qrBox,
+    );
     if (!dialog.open) dialog.showModal();
     try {
       qrBox.append(await qrSvg(link.url));

@@ -6,8 +6,9 @@ import '../i18n/messages/app.mjs';
 
 /** Adds the Menu button to `toolbar` (after its title). */
 export function createToolbarMenu(toolbar) {
-  const button = translated(el('button', { type: 'button', id: 'toolbar-menu', className: 'toolbar-menu' }),
-    { text: 'app.menu' });
+  const button = translated(el('button', { type: 'button', id: 'toolbar-menu', className: 'toolbar-menu' }), {
+    text: 'app.menu',
+  });
   button.setAttribute('aria-expanded', 'false');
   const setOpen = (open) => {
     toolbar.classList.toggle('menu-open', open);
@@ -21,7 +22,9 @@ export function createToolbarMenu(toolbar) {
     }
   });
   // a chosen example is what the child wants to see: the menu folds away
-  toolbar.addEventListener('change', (event) => { if (event.target.id === 'examples') setOpen(false); });
+  toolbar.addEventListener('change', (event) => {
+    if (event.target.id === 'examples') setOpen(false);
+  });
   toolbar.querySelector('h1').after(button);
   return { setOpen };
 }

@@ -7,10 +7,10 @@ import { simplifyToAtMost } from '../geometry/polygon.mjs';
 
 /// bamboo.simulate options of the coarse flight.
 export const kCoarseOptions = Object.freeze({ elements_per_wing: 4, tolerance: 1e-4 });
-const kMaxPoints = 48;          // per wing; a drawn stroke has at most 60
-const kSimplifyFrom_mm = 0.2;   // first simplification tolerance
+const kMaxPoints = 48; // per wing; a drawn stroke has at most 60
+const kSimplifyFrom_mm = 0.2; // first simplification tolerance
 
-const simplified = new WeakMap();  // outline array -> its simplified copy (outlines are shared)
+const simplified = new WeakMap(); // outline array -> its simplified copy (outlines are shared)
 
 function coarseOutline(outline) {
   if (outline.length <= kMaxPoints) return outline;

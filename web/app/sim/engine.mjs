@@ -6,7 +6,10 @@ export async function loadEngine() {
   let api;
   let factory;
   try {
-    [api, factory] = await Promise.all([import('../../lib/bamboo.mjs'), import('../../wasm/bamboo_wasm.mjs')]);
+    [api, factory] = await Promise.all([
+      import('../../lib/bamboo.mjs'),
+      import('../../wasm/bamboo_wasm.mjs'),
+    ]);
   } catch (err) {
     throw new Error(`the simulator's modules did not load: ${err.message}`, { cause: err });
   }

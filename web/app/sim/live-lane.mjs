@@ -44,7 +44,12 @@ export function createLane({ onReply, onProblem, trace }) {
     inFlight = waiting;
     waiting = null;
     trace('send', inFlight);
-    worker.postMessage({ type: 'flight', seq: inFlight.seq, design: inFlight.design, options: inFlight.options });
+    worker.postMessage({
+      type: 'flight',
+      seq: inFlight.seq,
+      design: inFlight.design,
+      options: inFlight.options,
+    });
   }
 
   return {

@@ -16,7 +16,7 @@ import { designToTop } from '../geometry/top-view.mjs';
 
 const kTimingWindow = 400;
 const kTraceWindow = 4000;
-const kRefineDelay_ms = 120;  // a drag that rests this long gets its full flight
+const kRefineDelay_ms = 120; // a drag that rests this long gets its full flight
 const kRank = { coarse: 0, full: 1 };
 
 // what the flight's end means, in words a child understands
@@ -33,8 +33,18 @@ function summaryText(design, result) {
     ? t('flight.tipsOver', { time: t('flight.seconds', { t_s: result.failure_time_s, digits: 2 }) })
     : t('flight.upright');
   const rough = roughFrom_s(result);
-  const roughNote = rough === null ? '' : ` ${t(`live.roughNote.${result.model_limit}`, { time: t('flight.seconds', { t_s: rough, digits: 2 }) })}`;
-  return t('flight.summary', { tipping, ending: endingText(result, time), height_m: result.max_height_m, digits: 2 }) + roughNote;
+  const roughNote =
+    rough === null
+      ? ''
+      : ` ${t(`live.roughNote.${result.model_limit}`, { time: t('flight.seconds', { t_s: rough, digits: 2 }) })}`;
+  return (
+    t('flight.summary', {
+      tipping,
+      ending: endingText(result, time),
+      height_m: result.max_height_m,
+      digits: 2,
+    }) + roughNote
+  );
 }
 
 /// `parts`: { bamboo, graph, view3d, editor, panel, summary (element), verdict (optional),
@@ -44,23 +54,23 @@ function summaryText(design, result) {
 export function createLive(parts) {
   const { bamboo, graph, editor, panel, summary } = parts;
   let { view3d } = parts;
-  let answers = new WeakMap();  // design -> { coarse, full }: { mass, result, problem }
+  let answers = new WeakMap(); // design -> { coarse, full }: { mass, result, problem }
   // for the benchmark: main-thread ms of each edit and each answer shown, and for an answer
   // the ms from its edit to the graph showing it
-  const timings = [];           // { kind: 'edit' | 'answer', seq, main_ms, quality?, latency_ms?, samples? }
-  const trace = [];             // { kind: 'edit' | 'send' | 'drop' | 'show' | 'late', seq, quality }
+  const timings = []; // { kind: 'edit' | 'answer', seq, main_ms, quality?, latency_ms?, samples? }
+  const trace = []; // { kind: 'edit' | 'send' | 'drop' | 'show' | 'late', seq, quality }
   let frame = 0;
   let refineTimer = 0;
   let seq = 0;
-  let editDesign = null;        // the design of the latest edit
+  let editDesign = null; // the design of the latest edit
   let editStarted_ms = 0;
   let shownRank = { seq: -1, rank: -1 };
   let problem = '';
   // the default air model's text: a session whose model equals it is sent null instead
   const defaultAero = bamboo ? bamboo.aeroInfo().json : null;
   const live = {
-    last: null,   // the latest full flight shown: { design, mass, result, problem }
-    shown: null,  // what the graph shows: { design, quality, seq, mass, result, problem }
+    last: null, // the latest full flight shown: { design, mass, result, problem }
+    shown: null, // what the graph shows: { design, quality, seq, mass, result, problem }
     timings,
     trace,
     updates: 0,
@@ -98,7 +108,8 @@ export function createLive(parts) {
     const flights = [];
     if (current !== committed) {
       const before = best(committed);
-      if (before?.result) flights.push({ label: t('flight.before'), color: '#8a96a3', dashed: true, result: before.result });
+      if (before?.result)
+        flights.push({ label: t('flight.before'), color: '#8a96a3', dashed: true, result: before.result });
     }
     // a bare stick has no flight worth a graph: the graph asks for a wing instead
     const pending = !shown || shown.design !== current || shown.quality !== 'full';
@@ -145,15 +156,22 @@ export function createLive(parts) {
     slot[job.quality] = answer;
     answers.set(job.target, slot);
     problem = '';
-    const newer = job.seq > shownRank.seq || (job.seq === shownRank.seq && kRank[job.quality] > shownRank.rank);
+    const newer =
+      job.seq > shownRank.seq || (job.seq === shownRank.seq && kRank[job.quality] > shownRank.rank);
     if (!newer) {
       record('late', job.seq, job.quality);
       return;
     }
     show(job.target, answer, job.quality, job.seq);
-    time({ kind: 'answer', seq: job.seq, quality: job.quality, main_ms: performance.now() - started,
-      latency_ms: performance.now() - job.requested_ms, simulate_ms: reply.simulate_ms,
-      samples: reply.result?.t.length ?? 0 });
+    time({
+      kind: 'answer',
+      seq: job.seq,
+      quality: job.quality,
+      main_ms: performance.now() - started,
+      latency_ms: performance.now() - job.requested_ms,
+      simulate_ms: reply.simulate_ms,
+      samples: reply.result?.t.length ?? 0,
+    });
   }
 
   function ask(quality, design, seqOf) {
@@ -161,8 +179,14 @@ export function createLive(parts) {
     // the paper's still air (Materials) flies without the wake
     const air = parts.inflow?.() === false ? { inflow: false } : {};
     const options = { ...(quality === 'coarse' ? kCoarseOptions : {}), ...air };
-    lanes[quality].request({ seq: seqOf, quality, target: design, design: JSON.stringify(target), options,
-      requested_ms: editStarted_ms });
+    lanes[quality].request({
+      seq: seqOf,
+      quality,
+      target: design,
+      design: JSON.stringify(target),
+      options,
+      requested_ms: editStarted_ms,
+    });
   }
 
   function refineLater(design, seqOf) {
@@ -197,7 +221,9 @@ export function createLive(parts) {
     time({ kind: 'edit', seq, main_ms: performance.now() - started });
   }
 
-  live.request = () => { if (!frame) frame = requestAnimationFrame(updateNow); };
+  live.request = () => {
+    if (!frame) frame = requestAnimationFrame(updateNow);
+  };
   /// True when the graph shows the full flight of the design being edited.
   live.settled = () => live.shown?.design === parts.state().current && live.shown.quality === 'full';
   /// Swaps in the 3D view once it has loaded.
@@ -207,7 +233,9 @@ export function createLive(parts) {
   };
   live.updateNow = updateNow;
   /// Tells the flight on the graph again (after a language switch).
-  live.retell = () => { if (live.shown) show(live.shown.design, live.shown, live.shown.quality, live.shown.seq); };
+  live.retell = () => {
+    if (live.shown) show(live.shown.design, live.shown, live.shown.quality, live.shown.seq);
+  };
   /// How often the graph really drew (for the tests of "redraw only what changed").
   live.graphRenders = () => graph.renderCount?.() ?? 0;
   /// Forgets every flight and flies again: the air (the coefficient model, or the wake on or
@@ -217,7 +245,7 @@ export function createLive(parts) {
     for (const lane of Object.values(lanes)) lane.setAero(json === defaultAero ? null : json);
     answers = new WeakMap();
     editDesign = null;
-    live.last = null;  // flown in the old air: not the flight of this design any more
+    live.last = null; // flown in the old air: not the flight of this design any more
     live.request();
   };
   return live;

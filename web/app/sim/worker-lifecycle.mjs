@@ -6,7 +6,7 @@
 import { t } from '../i18n/i18n.mjs';
 import '../i18n/messages/worker.mjs';
 
-const kSilence_ms = 30000;  // far longer than any gap between two progress messages
+const kSilence_ms = 30000; // far longer than any gap between two progress messages
 const kCheck_ms = 1000;
 
 /// url: the worker module; onMessage(reply) while a job runs; onDead(text) once when the
@@ -20,7 +20,9 @@ export function createWorkerLifecycle({ url, onMessage, onDead }) {
 
   const lifecycle = {
     silence_ms: kSilence_ms,
-    get current() { return worker; },
+    get current() {
+      return worker;
+    },
 
     /// Sends a job's message, starting a worker when there is none.
     post(message) {
@@ -61,15 +63,24 @@ export function createWorkerLifecycle({ url, onMessage, onDead }) {
   function start() {
     const w = new Worker(url, { type: 'module' });
     // events of a worker already replaced are not about the current job
-    const current = (handler) => (event) => { if (w === worker) handler(event); };
-    w.addEventListener('message', current((event) => {
-      lastHeard_ms = performance.now();
-      if (busy) onMessage(event.data);
-    }));
-    w.addEventListener('messageerror', current(() => died(t('worker.unreadable'))));
+    const current = (handler) => (event) => {
+      if (w === worker) handler(event);
+    };
+    w.addEventListener(
+      'message',
+      current((event) => {
+        lastHeard_ms = performance.now();
+        if (busy) onMessage(event.data);
+      }),
+    );
+    w.addEventListener(
+      'messageerror',
+      current(() => died(t('worker.unreadable'))),
+    );
     w.addEventListener('error', (event) => {
       event.preventDefault();
-      if (w === worker) died(event.message ? t('worker.crashed-because', { reason: event.message }) : t('worker.crashed'));
+      if (w === worker)
+        died(event.message ? t('worker.crashed-because', { reason: event.message }) : t('worker.crashed'));
     });
     worker = w;
   }

@@ -27,7 +27,8 @@ export function bindActions(actions) {
     byName,
     editorKey: (event) => run('editor', event),
     refresh() {
-      for (const action of withButtons) if (action.available) document.getElementById(action.button).disabled = !isAvailable(action);
+      for (const action of withButtons)
+        if (action.available) document.getElementById(action.button).disabled = !isAvailable(action);
     },
   };
 }

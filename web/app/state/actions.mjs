@@ -31,27 +31,37 @@ export function createActions(app) {
   const turn = (sign) => (event) => {
     const step = (event?.shiftKey ? 10 : 1) * sign;
     const j = history.selected;
-    commit(setWingField(history.committed, j, 'mounting_direction_deg', chosen().mounting_direction_deg + step));
+    commit(
+      setWingField(history.committed, j, 'mounting_direction_deg', chosen().mounting_direction_deg + step),
+    );
   };
 
   return [
     {
-      name: 'undo', button: 'undo', scope: 'page', available: () => history.canUndo(),
+      name: 'undo',
+      button: 'undo',
+      scope: 'page',
+      available: () => history.canUndo(),
       keyTest: (event) => mod(event) && lower(event) === 'z' && !event.shiftKey,
       perform: () => history.undo(),
     },
     {
-      name: 'redo', button: 'redo', scope: 'page', available: () => history.canRedo(),
+      name: 'redo',
+      button: 'redo',
+      scope: 'page',
+      available: () => history.canRedo(),
       keyTest: (event) => mod(event) && (lower(event) === 'y' || (lower(event) === 'z' && event.shiftKey)),
       perform: () => history.redo(),
     },
     {
-      name: 'newDesign', button: 'new-design',
+      name: 'newDesign',
+      button: 'new-design',
       perform: () => app.openDesign(newDesign(), t('app.newDone')),
     },
     { name: 'openFile', button: 'open-file', perform: () => app.openFile() },
     {
-      name: 'saveFile', button: 'save-file',
+      name: 'saveFile',
+      button: 'save-file',
       perform() {
         const design = history.committed;
         download(fileNameFor(design), designText(design));
@@ -63,34 +73,61 @@ export function createActions(app) {
       perform(points) {
         const made = strokeToWing(points, history.committed.stick.diameter_mm / 2);
         if (made.error) return messages.problem(made.error);
-        if (tryEdit((d) => addWing(d, made.wing), (d) => d.wings.length - 1)) messages.clear();
+        if (
+          tryEdit(
+            (d) => addWing(d, made.wing),
+            (d) => d.wings.length - 1,
+          )
+        )
+          messages.clear();
       },
     },
     { name: 'selectWing', perform: (index) => history.select(index) },
     {
-      name: 'duplicateWing', button: 'duplicate-wing', available: () => Boolean(chosen()),
+      name: 'duplicateWing',
+      button: 'duplicate-wing',
+      available: () => Boolean(chosen()),
       perform() {
         const copyAt = history.selected + 1;
-        tryEdit((d) => duplicateWing(d, history.selected), () => copyAt);
+        tryEdit(
+          (d) => duplicateWing(d, history.selected),
+          () => copyAt,
+        );
       },
     },
     {
-      name: 'deleteWing', button: 'delete-wing', scope: 'editor', available: () => Boolean(chosen()),
+      name: 'deleteWing',
+      button: 'delete-wing',
+      scope: 'editor',
+      available: () => Boolean(chosen()),
       keyTest: (event) => event.key === 'Delete' || event.key === 'Backspace',
-      perform: () => { if (commit(removeWing(history.committed, history.selected))) history.select(-1); },
+      perform: () => {
+        if (commit(removeWing(history.committed, history.selected))) history.select(-1);
+      },
     },
     {
-      name: 'repeatWing', button: 'repeat-wing', available: () => Boolean(chosen()),
+      name: 'repeatWing',
+      button: 'repeat-wing',
+      available: () => Boolean(chosen()),
       perform: (count = Number(document.getElementById('repeat-count').value)) =>
-        tryEdit((d) => repeatAround(d, history.selected, count), () => 0),
+        tryEdit(
+          (d) => repeatAround(d, history.selected, count),
+          () => 0,
+        ),
     },
     {
-      name: 'turnWingLeft', scope: 'editor', available: () => Boolean(chosen()),
-      keyTest: (event) => event.key === 'ArrowLeft' || event.key === 'ArrowUp', perform: turn(1),
+      name: 'turnWingLeft',
+      scope: 'editor',
+      available: () => Boolean(chosen()),
+      keyTest: (event) => event.key === 'ArrowLeft' || event.key === 'ArrowUp',
+      perform: turn(1),
     },
     {
-      name: 'turnWingRight', scope: 'editor', available: () => Boolean(chosen()),
-      keyTest: (event) => event.key === 'ArrowRight' || event.key === 'ArrowDown', perform: turn(-1),
+      name: 'turnWingRight',
+      scope: 'editor',
+      available: () => Boolean(chosen()),
+      keyTest: (event) => event.key === 'ArrowRight' || event.key === 'ArrowDown',
+      perform: turn(-1),
     },
     { name: 'zoomIn', button: 'zoom-in', perform: () => app.editor.zoomBy(1.25) },
     { name: 'zoomOut', button: 'zoom-out', perform: () => app.editor.zoomBy(0.8) },

@@ -6,7 +6,7 @@ import { messageOf } from '../sim/engine.mjs';
 import { t } from '../i18n/i18n.mjs';
 import '../i18n/messages/app.mjs';
 
-const accepted = new WeakSet();  // design objects the core has read and accepted
+const accepted = new WeakSet(); // design objects the core has read and accepted
 const accept = (design) => {
   accepted.add(design);
   return design;
@@ -47,7 +47,7 @@ const kCheckOnPageUpTo_chars = 64 * 1024;
 export function createFileChecker(bamboo) {
   let worker = null;
   let nextId = 0;
-  const pending = new Map();  // id -> { resolve, reject, text }
+  const pending = new Map(); // id -> { resolve, reject, text }
   const onPage = ({ resolve, reject, text }) => {
     try {
       resolve(parseWith(bamboo, text));
@@ -77,14 +77,15 @@ export function createFileChecker(bamboo) {
     });
   }
   return {
-    check: (text) => new Promise((resolve, reject) => {
-      if (!bamboo || typeof Worker === 'undefined' || text.length <= kCheckOnPageUpTo_chars) {
-        return onPage({ resolve, reject, text });
-      }
-      if (!worker) spawn();
-      const id = nextId++;
-      pending.set(id, { resolve, reject, text });
-      worker.postMessage({ type: 'check', id, text });
-    }),
+    check: (text) =>
+      new Promise((resolve, reject) => {
+        if (!bamboo || typeof Worker === 'undefined' || text.length <= kCheckOnPageUpTo_chars) {
+          return onPage({ resolve, reject, text });
+        }
+        if (!worker) spawn();
+        const id = nextId++;
+        pending.set(id, { resolve, reject, text });
+        worker.postMessage({ type: 'check', id, text });
+      }),
   };
 }

@@ -7,8 +7,8 @@ import '../i18n/messages/app.mjs';
 import { sameOutline } from '../geometry/polygon.mjs';
 import { wrapDeg } from '../geometry/top-view.mjs';
 
-export const kMaxWings = 16;            // docs/formats.md
-export const kNewWingAngle_deg = 20;    // a fresh wing tilts its leading edge up so it lifts at once
+export const kMaxWings = 16; // docs/formats.md
+export const kNewWingAngle_deg = 20; // a fresh wing tilts its leading edge up so it lifts at once
 
 /// The paper's starting point: a bare default-length stick and no wings.
 export function newDesign() {

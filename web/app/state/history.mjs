@@ -6,14 +6,16 @@
 // measured from the state before the first preview. Every recorded state keeps the wing
 // that was chosen when it was left, so undo and redo bring back the selection with it.
 export function createHistory(initial, { limit = 200 } = {}) {
-  let committed = initial;  // the last recorded state
-  let current = initial;    // what the screen shows (a preview or the committed state)
-  let selected = -1;        // the chosen wing of the committed state, or -1
-  const undoStack = [];     // { design, selected }
+  let committed = initial; // the last recorded state
+  let current = initial; // what the screen shows (a preview or the committed state)
+  let selected = -1; // the chosen wing of the committed state, or -1
+  const undoStack = []; // { design, selected }
   const redoStack = [];
   const listeners = new Set();
 
-  const notify = (kind) => { for (const fn of listeners) fn(current, kind); };
+  const notify = (kind) => {
+    for (const fn of listeners) fn(current, kind);
+  };
   const leave = (stack) => stack.push({ design: committed, selected });
   const enter = ({ design, selected: chosen }) => {
     committed = current = design;
@@ -29,13 +31,22 @@ export function createHistory(initial, { limit = 200 } = {}) {
   };
 
   return {
-    get current() { return current; },
-    get committed() { return committed; },
+    get current() {
+      return current;
+    },
+    get committed() {
+      return committed;
+    },
     /// The chosen wing of the design on screen, or -1.
-    get selected() { return selected < current.wings.length ? selected : -1; },
+    get selected() {
+      return selected < current.wings.length ? selected : -1;
+    },
     canUndo: () => undoStack.length > 0,
     canRedo: () => redoStack.length > 0,
-    onChange(fn) { listeners.add(fn); return () => listeners.delete(fn); },
+    onChange(fn) {
+      listeners.add(fn);
+      return () => listeners.delete(fn);
+    },
 
     /// Chooses wing `index` (-1: none); not an edit of its own.
     select(index) {

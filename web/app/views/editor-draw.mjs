@@ -8,12 +8,21 @@ import '../i18n/messages/editor.mjs';
 import { simplify } from '../geometry/polygon.mjs';
 import { directionShown_deg, localToTop } from '../geometry/top-view.mjs';
 
-export const kWingColors = ['#f2a93b', '#4aa3df', '#e0607e', '#7fbf4d', '#a57fd8', '#3fbfb0', '#d98b5f', '#8c9bb0'];
+export const kWingColors = [
+  '#f2a93b',
+  '#4aa3df',
+  '#e0607e',
+  '#7fbf4d',
+  '#a57fd8',
+  '#3fbfb0',
+  '#d98b5f',
+  '#8c9bb0',
+];
 const kNiceSteps_mm = [1, 2, 5, 10, 20, 50, 100, 200, 500];
-const kPaintExactUpTo = 60;       // points; a drawn stroke's outline is painted point for point
-const kPaintTolerance_px = 0.25;  // finer detail of a longer outline does not show on screen
+const kPaintExactUpTo = 60; // points; a drawn stroke's outline is painted point for point
+const kPaintTolerance_px = 0.25; // finer detail of a longer outline does not show on screen
 
-const paintedOutlines = new WeakMap();  // outline_mm -> { tolerance_mm, points }
+const paintedOutlines = new WeakMap(); // outline_mm -> { tolerance_mm, points }
 
 // the outline as painted, in wing-local mm: one of more than kPaintExactUpTo points is
 // simplified to what the screen shows at this zoom (a traced 1000-point wing would cost a
@@ -72,12 +81,14 @@ function drawGrid(ctx, view) {
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
   for (let u = Math.ceil(u0 / major) * major; u <= u1; u += major) {
-    if (u !== 0) ctx.fillText(`${u} mm`, view.toCanvas([u, 0])[0], Math.min(Math.max(oy + 3, 2), view.height - 14));
+    if (u !== 0)
+      ctx.fillText(`${u} mm`, view.toCanvas([u, 0])[0], Math.min(Math.max(oy + 3, 2), view.height - 14));
   }
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   for (let v = Math.ceil(v0 / major) * major; v <= v1; v += major) {
-    if (v !== 0) ctx.fillText(`${v} mm`, Math.min(Math.max(ox + 4, 2), view.width - 44), view.toCanvas([0, v])[1]);
+    if (v !== 0)
+      ctx.fillText(`${v} mm`, Math.min(Math.max(ox + 4, 2), view.width - 44), view.toCanvas([0, v])[1]);
   }
   return minor;
 }
@@ -93,7 +104,9 @@ function tracePolygon(ctx, view, points) {
 }
 
 function drawWing(ctx, view, wing, index, selected, stickRadius_mm) {
-  const outline = paintedOutline(wing, view.zoom).map((p) => localToTop(p, wing.mounting_direction_deg, wing.scale ?? 1));
+  const outline = paintedOutline(wing, view.zoom).map((p) =>
+    localToTop(p, wing.mounting_direction_deg, wing.scale ?? 1),
+  );
   const color = kWingColors[index % kWingColors.length];
   tracePolygon(ctx, view, outline);
   ctx.globalAlpha = selected ? 0.75 : 0.5;
@@ -108,7 +121,10 @@ function drawWing(ctx, view, wing, index, selected, stickRadius_mm) {
   // wing number at the middle of its outline
   let cu = 0;
   let cv = 0;
-  for (const [u, v] of outline) { cu += u; cv += v; }
+  for (const [u, v] of outline) {
+    cu += u;
+    cv += v;
+  }
   const [lx, ly] = view.toCanvas([cu / outline.length, cv / outline.length]);
   ctx.fillStyle = '#1f2933';
   ctx.font = 'bold 13px system-ui, sans-serif';
@@ -208,17 +224,17 @@ function drawLegend(ctx, view, minor) {
   const x = 26;
   const y = view.height - 24;
   const r = 10;
-  const start = (-60 * Math.PI) / 180;  // screen angles, counter-clockwise from +u
+  const start = (-60 * Math.PI) / 180; // screen angles, counter-clockwise from +u
   const end = (220 * Math.PI) / 180;
   ctx.strokeStyle = '#52606d';
   ctx.fillStyle = '#52606d';
   ctx.lineWidth = 2;
   ctx.beginPath();
-  ctx.arc(x, y, r, -start, -end, true);  // canvas y points down, so screen angles flip sign
+  ctx.arc(x, y, r, -start, -end, true); // canvas y points down, so screen angles flip sign
   ctx.stroke();
   const px = x + r * Math.cos(end);
   const py = y - r * Math.sin(end);
-  const dir = [-Math.sin(end), -Math.cos(end)];  // the counter-clockwise tangent, canvas axes
+  const dir = [-Math.sin(end), -Math.cos(end)]; // the counter-clockwise tangent, canvas axes
   const out = [Math.cos(end), -Math.sin(end)];
   ctx.beginPath();
   ctx.moveTo(px + 6 * dir[0], py + 6 * dir[1]);
@@ -244,7 +260,9 @@ function paintBackLayer(ctx, view, state) {
   const { design } = state;
   const stickRadius_mm = design.stick.diameter_mm / 2;
   drawStartCircle(ctx, view, state.stroke.length > 0 || design.wings.length === 0);
-  design.wings.forEach((wing, j) => { if (j !== state.selected) drawWing(ctx, view, wing, j, false, stickRadius_mm); });
+  design.wings.forEach((wing, j) => {
+    if (j !== state.selected) drawWing(ctx, view, wing, j, false, stickRadius_mm);
+  });
   return minor;
 }
 
@@ -252,15 +270,31 @@ function paintBackLayer(ctx, view, state) {
 // wing objects, so comparing them is cheap) and whether a stroke is under way
 function backKey(view, state) {
   const { design } = state;
-  return { zoom: view.zoom, width: view.width, height: view.height, origin: view.toCanvas([0, 0]).join(),
-    stickRadius: design.stick.diameter_mm, selected: state.selected, drawing: state.stroke.length > 0,
-    wings: design.wings.filter((_, j) => j !== state.selected) };
+  return {
+    zoom: view.zoom,
+    width: view.width,
+    height: view.height,
+    origin: view.toCanvas([0, 0]).join(),
+    stickRadius: design.stick.diameter_mm,
+    selected: state.selected,
+    drawing: state.stroke.length > 0,
+    wings: design.wings.filter((_, j) => j !== state.selected),
+  };
 }
 
 function sameKey(a, b) {
-  return Boolean(a) && a.zoom === b.zoom && a.width === b.width && a.height === b.height && a.origin === b.origin &&
-    a.stickRadius === b.stickRadius && a.selected === b.selected && a.drawing === b.drawing &&
-    a.wings.length === b.wings.length && a.wings.every((w, j) => w === b.wings[j]);
+  return (
+    Boolean(a) &&
+    a.zoom === b.zoom &&
+    a.width === b.width &&
+    a.height === b.height &&
+    a.origin === b.origin &&
+    a.stickRadius === b.stickRadius &&
+    a.selected === b.selected &&
+    a.drawing === b.drawing &&
+    a.wings.length === b.wings.length &&
+    a.wings.every((w, j) => w === b.wings[j])
+  );
 }
 
 /// A painter of the top view that keeps the part a drag of the chosen wing does not change in

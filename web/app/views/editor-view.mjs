@@ -1,25 +1,41 @@
 // Zoom and pan of the editor canvas: top-view millimetres [u, v] <-> canvas pixels.
 // The stick sits at the canvas centre plus the pan; v grows upwards on screen.
-const kMinZoom = 0.4;   // px per mm
+const kMinZoom = 0.4; // px per mm
 const kMaxZoom = 40;
 
 export function createViewTransform() {
   let width = 1;
   let height = 1;
-  let zoom = 2;    // px per mm
-  let panX = 0;    // px, stick offset from the canvas centre
+  let zoom = 2; // px per mm
+  let panX = 0; // px, stick offset from the canvas centre
   let panY = 0;
 
   const clampZoom = (z) => Math.min(kMaxZoom, Math.max(kMinZoom, z));
 
   const view = {
-    get zoom() { return zoom; },
-    get width() { return width; },
-    get height() { return height; },
-    resize(w, h) { width = w; height = h; },
-    toCanvas([u, v]) { return [width / 2 + panX + u * zoom, height / 2 + panY - v * zoom]; },
-    toTop([x, y]) { return [(x - width / 2 - panX) / zoom, -(y - height / 2 - panY) / zoom]; },
-    panBy(dx, dy) { panX += dx; panY += dy; },
+    get zoom() {
+      return zoom;
+    },
+    get width() {
+      return width;
+    },
+    get height() {
+      return height;
+    },
+    resize(w, h) {
+      width = w;
+      height = h;
+    },
+    toCanvas([u, v]) {
+      return [width / 2 + panX + u * zoom, height / 2 + panY - v * zoom];
+    },
+    toTop([x, y]) {
+      return [(x - width / 2 - panX) / zoom, -(y - height / 2 - panY) / zoom];
+    },
+    panBy(dx, dy) {
+      panX += dx;
+      panY += dy;
+    },
     /// Zooms by `factor` keeping the top-view point under canvas point `at` in place.
     zoomAt(factor, at = [width / 2, height / 2]) {
       const anchor = view.toTop(at);

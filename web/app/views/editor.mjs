@@ -12,7 +12,7 @@ import { kNearStick_mm } from '../geometry/stroke.mjs';
 import { angleOfTop, wingOutlineTop, wrapDeg } from '../geometry/top-view.mjs';
 
 const kUsualWingReach_mm = 100;
-const kTapSlop_px = 4;  // a press that moves less than this is a click, not a stroke or a drag
+const kTapSlop_px = 4; // a press that moves less than this is a click, not a stroke or a drag
 
 const samePoint = (a, b) => a === b || (a && b && a[0] === b[0] && a[1] === b[1]);
 
@@ -24,8 +24,8 @@ export function createEditor(canvas, handlers) {
   const paint = createTopViewPainter();
   let state = { design: null, selected: -1, com: null };
   let stroke = [];
-  let gesture = null;   // { kind: 'stroke' | 'turn' | 'pan' | 'pinch', ... }
-  const pointers = new Map();  // pointerId -> [x, y] canvas px
+  let gesture = null; // { kind: 'stroke' | 'turn' | 'pan' | 'pinch', ... }
+  const pointers = new Map(); // pointerId -> [x, y] canvas px
   let frame = 0;
   let fitted = false;
 
@@ -40,7 +40,9 @@ export function createEditor(canvas, handlers) {
     if (!state.design) return;
     paint(ctx, view, { ...state, stroke });
   }
-  const scheduleDraw = () => { if (!frame) frame = requestAnimationFrame(draw); };
+  const scheduleDraw = () => {
+    if (!frame) frame = requestAnimationFrame(draw);
+  };
 
   function resize() {
     const rect = canvas.getBoundingClientRect();
@@ -71,10 +73,12 @@ export function createEditor(canvas, handlers) {
 
   // true when every wing point lies on the canvas
   function allVisible(d) {
-    return d.wings.every((wing) => wingOutlineTop(wing).every((p) => {
-      const [x, y] = view.toCanvas(p);
-      return x >= 0 && y >= 0 && x <= view.width && y <= view.height;
-    }));
+    return d.wings.every((wing) =>
+      wingOutlineTop(wing).every((p) => {
+        const [x, y] = view.toCanvas(p);
+        return x >= 0 && y >= 0 && x <= view.width && y <= view.height;
+      }),
+    );
   }
 
   // the topmost wing under a canvas point, or -1
@@ -133,8 +137,12 @@ export function createEditor(canvas, handlers) {
       handlers.onSelect(hit);
       const wing = state.design.wings[hit];
       gesture = {
-        kind: 'turn', index: hit, start: at, moved: false,
-        startAngle: angleOfTop(view.toTop(at)), startPhi: wing.mounting_direction_deg,
+        kind: 'turn',
+        index: hit,
+        start: at,
+        moved: false,
+        startAngle: angleOfTop(view.toTop(at)),
+        startPhi: wing.mounting_direction_deg,
       };
       canvas.style.cursor = 'grabbing';
       return;
@@ -146,7 +154,8 @@ export function createEditor(canvas, handlers) {
   canvas.addEventListener('pointermove', (event) => {
     const at = local(event);
     if (!pointers.has(event.pointerId)) {
-      if (!gesture && event.pointerType === 'mouse') canvas.style.cursor = wingAt(at) >= 0 ? 'grab' : 'crosshair';
+      if (!gesture && event.pointerType === 'mouse')
+        canvas.style.cursor = wingAt(at) >= 0 ? 'grab' : 'crosshair';
       return;
     }
     const previous = pointers.get(event.pointerId);
@@ -155,7 +164,11 @@ export function createEditor(canvas, handlers) {
     if (gesture.kind === 'pinch' && pointers.size === 2) {
       const [a, b] = [...pointers.values()];
       const distance = Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1]));
-      view.placeAt(gesture.anchor, [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2], gesture.zoom * (distance / gesture.distance));
+      view.placeAt(
+        gesture.anchor,
+        [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2],
+        gesture.zoom * (distance / gesture.distance),
+      );
       scheduleDraw();
     } else if (gesture.kind === 'pan') {
       view.panBy(at[0] - previous[0], at[1] - previous[1]);
@@ -166,7 +179,8 @@ export function createEditor(canvas, handlers) {
       for (const e of events.length ? events : [event]) stroke.push(view.toTop(local(e)));
       scheduleDraw();
     } else if (gesture.kind === 'turn') {
-      if (!gesture.moved && Math.hypot(at[0] - gesture.start[0], at[1] - gesture.start[1]) < kTapSlop_px) return;
+      if (!gesture.moved && Math.hypot(at[0] - gesture.start[0], at[1] - gesture.start[1]) < kTapSlop_px)
+        return;
       gesture.moved = true;
       const turn = angleOfTop(view.toTop(at)) - gesture.startAngle;
       handlers.onDirectionPreview(gesture.index, Math.round(wrapDeg(gesture.startPhi + turn) * 10) / 10);
@@ -206,11 +220,15 @@ export function createEditor(canvas, handlers) {
   canvas.addEventListener('lostpointercapture', (event) => endPointer(event, true));
   canvas.addEventListener('contextmenu', (event) => event.preventDefault());
 
-  canvas.addEventListener('wheel', (event) => {
-    event.preventDefault();
-    view.zoomAt(Math.exp(-event.deltaY * 0.0015), local(event));
-    scheduleDraw();
-  }, { passive: false });
+  canvas.addEventListener(
+    'wheel',
+    (event) => {
+      event.preventDefault();
+      view.zoomAt(Math.exp(-event.deltaY * 0.0015), local(event));
+      scheduleDraw();
+    },
+    { passive: false },
+  );
 
   canvas.addEventListener('keydown', (event) => {
     if (event.key === 'Escape' && gesture) {
@@ -225,7 +243,8 @@ export function createEditor(canvas, handlers) {
     /// Shows a new state: { design, selected, com ([u, v] mm or null) }. Paints at once,
     /// unless it is the state already shown.
     show(next) {
-      if (next.design === state.design && next.selected === state.selected && samePoint(next.com, state.com)) return;
+      if (next.design === state.design && next.selected === state.selected && samePoint(next.com, state.com))
+        return;
       const firstDesign = !state.design;
       const added = !firstDesign && next.design.wings.length > state.design.wings.length;
       state = next;
@@ -234,14 +253,22 @@ export function createEditor(canvas, handlers) {
       draw();
     },
     /// Zooms to show `design` (by default the one shown) whole.
-    fit(design) { fitDesign(design); draw(); },
-    zoomBy(factor) { view.zoomAt(factor); draw(); },
+    fit(design) {
+      fitDesign(design);
+      draw();
+    },
+    zoomBy(factor) {
+      view.zoomAt(factor);
+      draw();
+    },
     /// Client (page) coordinates of a top-view point, for tests and the benchmark.
     topToClient(top) {
       const rect = canvas.getBoundingClientRect();
       const [x, y] = view.toCanvas(top);
       return { x: rect.left + x, y: rect.top + y };
     },
-    get zoom() { return view.zoom; },
+    get zoom() {
+      return view.zoom;
+    },
   };
 }

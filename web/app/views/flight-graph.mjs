@@ -22,7 +22,7 @@ const kHeightColor = '#1c64d8';
 const kSpinColor = '#e07b00';
 const kFailColor = '#d3202a';
 const kFaintAlpha = 0.45;
-const kPendingAlpha = 0.5;  // a coarse flight waiting for the full one
+const kPendingAlpha = 0.5; // a coarse flight waiting for the full one
 const kRoughDash = [3, 4];
 const kTwoPi = 2 * Math.PI;
 const kClimb_m = 0.02; // a peak less than this above the launch is "not climbing"
@@ -31,7 +31,12 @@ const kClimb_m = 0.02; // a peak less than this above the launch is "not climbin
 const kPad = { left: 54, right: 58, top: 30, bottom: 40 };
 const kLegendRow_px = 17;
 // where the words may go around their point, in order of preference: right/left, above/below
-const kStorySides = [[1, -1], [1, 1], [-1, -1], [-1, 1]];
+const kStorySides = [
+  [1, -1],
+  [1, 1],
+  [-1, -1],
+  [-1, 1],
+];
 const kHidesLabel = 10; // as bad as hiding this many samples of the curve
 const kHidesPoint = 1e6; // never cover the X itself
 
@@ -96,12 +101,25 @@ export function createFlightGraph(canvas) {
 
 // the same flights drawn the same way (results are never changed in place)
 function sameFlights(a, b) {
-  return a.length === b.length && a.every((f, i) => f.result === b[i].result && f.label === b[i].label &&
-    f.color === b[i].color && Boolean(f.dashed) === Boolean(b[i].dashed) && Boolean(f.pending) === Boolean(b[i].pending));
+  return (
+    a.length === b.length &&
+    a.every(
+      (f, i) =>
+        f.result === b[i].result &&
+        f.label === b[i].label &&
+        f.color === b[i].color &&
+        Boolean(f.dashed) === Boolean(b[i].dashed) &&
+        Boolean(f.pending) === Boolean(b[i].pending),
+    )
+  );
 }
 
 function sameOptions(a, b) {
-  return a.emptyMessage === b.emptyMessage && (a.refining ?? '') === (b.refining ?? '') && a.language === b.language;
+  return (
+    a.emptyMessage === b.emptyMessage &&
+    (a.refining ?? '') === (b.refining ?? '') &&
+    a.language === b.language
+  );
 }
 
 // --- layout -------------------------------------------------------------------------------
@@ -153,9 +171,9 @@ function drawFlights(ctx, w, h, flights) {
   const ax = {
     t1: Math.ceil(tMax / tStep - 1e-9) * tStep,
     h0: Math.floor(hMin / hStep + 1e-9) * hStep,
-    h1: Math.ceil(hMax * 1.04 / hStep - 1e-9) * hStep,
+    h1: Math.ceil((hMax * 1.04) / hStep - 1e-9) * hStep,
     s0: Math.floor(sMin / sStep + 1e-9) * sStep,
-    s1: Math.ceil(sMax * 1.04 / sStep - 1e-9) * sStep,
+    s1: Math.ceil((sMax * 1.04) / sStep - 1e-9) * sStep,
   };
   const X = (t) => plot.x0 + (t / ax.t1) * (plot.x1 - plot.x0);
   const YH = (y) => plot.y1 - ((y - ax.h0) / (ax.h1 - ax.h0)) * (plot.y1 - plot.y0);
@@ -182,8 +200,10 @@ function drawFlights(ctx, w, h, flights) {
       // solid while the model holds, then dashed and fainter to the ground
       const rough = roughFrom_s(f.result);
       const split = rough === null ? ts.length : Math.max(1, sampleAtOrAfter(ts, rough));
-      for (const [from, to, dash, a] of [[0, split, f.dashed ? [6, 4] : [], alpha],
-        [split - 1, ts.length, kRoughDash, alpha * kFaintAlpha]]) {
+      for (const [from, to, dash, a] of [
+        [0, split, f.dashed ? [6, 4] : [], alpha],
+        [split - 1, ts.length, kRoughDash, alpha * kFaintAlpha],
+      ]) {
         if (to - from < 2) continue;
         ctx.globalAlpha = a;
         ctx.setLineDash(dash);
@@ -206,7 +226,18 @@ function drawFlights(ctx, w, h, flights) {
   ctx.restore();
 
   const story = drawStory(ctx, plot, main, X, YH, launchLabel);
-  if (!overlaps(story.bx, story.by, story.w, story.h, launchLabel.x, launchLabel.y, launchLabel.w, launchLabel.h)) {
+  if (
+    !overlaps(
+      story.bx,
+      story.by,
+      story.w,
+      story.h,
+      launchLabel.x,
+      launchLabel.y,
+      launchLabel.w,
+      launchLabel.h,
+    )
+  ) {
     drawLaunchLabel(ctx, launchLabel);
   }
   drawLegend(ctx, plot, flights, primary);
@@ -449,7 +480,8 @@ function drawStory(ctx, plot, result, X, YH, avoid) {
   for (const [dx, dy] of kStorySides) {
     const bx = clamp(dx > 0 ? x + 12 : x - 12 - boxW, plot.x0 + 2, plot.x1 - boxW - 2);
     const by = clamp(dy > 0 ? y + 10 : y - 10 - boxH, plot.y0 + 2, plot.y1 - boxH - 2);
-    const hidden = samplesInside(result, X, YH, bx, by, boxW, boxH) +
+    const hidden =
+      samplesInside(result, X, YH, bx, by, boxW, boxH) +
       (overlaps(bx, by, boxW, boxH, avoid.x, avoid.y, avoid.w, avoid.h) ? kHidesLabel : 0) +
       (overlaps(bx, by, boxW, boxH, x - 6, y - 6, 12, 12) ? kHidesPoint : 0);
     if (!best || hidden < best.hidden) best = { bx, by, hidden };
@@ -509,7 +541,10 @@ function drawLegend(ctx, plot, flights, primary) {
   for (let i = 0; i < flights.length && flights.length > 1; i++) {
     const f = flights[i];
     ctx.globalAlpha = f.dashed ? 0.7 : 1;
-    const text = t(f.result.failed ? 'flight.legendTips' : 'flight.legend', { label: f.label, story: summary(f.result) });
+    const text = t(f.result.failed ? 'flight.legendTips' : 'flight.legend', {
+      label: f.label,
+      story: summary(f.result),
+    });
     legendItem(ctx, plot.x0, y + (i + 1) * kLegendRow_px, f.color ?? kHeightColor, f.dashed, text);
   }
   ctx.globalAlpha = 1;

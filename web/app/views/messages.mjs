@@ -52,8 +52,14 @@ export function createMessages(element) {
     problem: (text, actions, details) => show('problem', text, actions, details),
     note: (text, actions) => show('note', text, actions),
     clear,
-    get text() { return element.hidden ? '' : element.querySelector('.message-text')?.textContent ?? ''; },
-    get details() { return element.hidden ? '' : element.querySelector('.message-details code')?.textContent ?? ''; },
-    get kind() { return element.hidden ? '' : element.dataset.kind; },
+    get text() {
+      return element.hidden ? '' : (element.querySelector('.message-text')?.textContent ?? '');
+    },
+    get details() {
+      return element.hidden ? '' : (element.querySelector('.message-details code')?.textContent ?? '');
+    },
+    get kind() {
+      return element.hidden ? '' : element.dataset.kind;
+    },
   };
 }

@@ -6,9 +6,9 @@ import { el } from './dom.mjs';
 import { formatNumber, t } from '../i18n/i18n.mjs';
 import '../i18n/messages/verdict.mjs';
 
-const kClimb_m = 0.02;          // less than this above the launch is "does not climb"
-const kOffCentre_m = 0.001;     // the weight this far from the stick makes it tip
-const kStarClimbs_m = [0.3, 0.8];  // climbs up to these heights: 3 stars, 4 stars; above: 5
+const kClimb_m = 0.02; // less than this above the launch is "does not climb"
+const kOffCentre_m = 0.001; // the weight this far from the stick makes it tip
+const kStarClimbs_m = [0.3, 0.8]; // climbs up to these heights: 3 stars, 4 stars; above: 5
 
 /// { stars (1-5), headline, why ('' when it flies well), limit ('' or a sentence) }, or null
 /// for a bare stick.

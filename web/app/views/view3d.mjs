@@ -59,13 +59,17 @@ export function createView3D(container) {
   const floorTexture = gridTexture();
   floorTexture.repeat.set(kFloorSize_m, kFloorSize_m);
   floorTexture.anisotropy = renderer.capabilities.getMaxAnisotropy();
-  const floor = new THREE.Mesh(new THREE.PlaneGeometry(kFloorSize_m, kFloorSize_m),
-    new THREE.MeshStandardMaterial({ map: floorTexture, roughness: 1, depthWrite: false }));
+  const floor = new THREE.Mesh(
+    new THREE.PlaneGeometry(kFloorSize_m, kFloorSize_m),
+    new THREE.MeshStandardMaterial({ map: floorTexture, roughness: 1, depthWrite: false }),
+  );
   floor.rotation.x = -Math.PI / 2;
   floor.renderOrder = -2; // drawn first, so the shadow on it never fights it for depth
   // a soft shadow under the copter shows how high it is
-  const shadow = new THREE.Mesh(new THREE.PlaneGeometry(2, 2),
-    new THREE.MeshBasicMaterial({ map: shadowTexture(), transparent: true, depthWrite: false }));
+  const shadow = new THREE.Mesh(
+    new THREE.PlaneGeometry(2, 2),
+    new THREE.MeshBasicMaterial({ map: shadowTexture(), transparent: true, depthWrite: false }),
+  );
   shadow.rotation.x = -Math.PI / 2;
   shadow.renderOrder = -1;
   scene.add(floor, shadow);
@@ -86,8 +90,13 @@ export function createView3D(container) {
     stick: new THREE.MeshStandardMaterial({ color: kStickColor, roughness: 0.7 }),
     wing: new THREE.MeshStandardMaterial({ color: kWingColor, roughness: 0.85, side: THREE.DoubleSide }),
     com: new THREE.MeshStandardMaterial({ color: kComColor, roughness: 0.4 }),
-    disc: new THREE.MeshBasicMaterial({ color: 0x8899aa, transparent: true, opacity: 0,
-      side: THREE.DoubleSide, depthWrite: false }),
+    disc: new THREE.MeshBasicMaterial({
+      color: 0x8899aa,
+      transparent: true,
+      opacity: 0,
+      side: THREE.DoubleSide,
+      depthWrite: false,
+    }),
     trail: new THREE.LineBasicMaterial({ color: kTrailColor }),
     marker: new THREE.SpriteMaterial({ map: crossTexture(), depthTest: false, sizeAttenuation: false }),
   };
@@ -97,9 +106,9 @@ export function createView3D(container) {
   let com = new THREE.Vector3();
   let copterBox = new THREE.Box3(new THREE.Vector3(-0.1, 0, -0.1), new THREE.Vector3(0.1, 0.2, 0.1));
   let framed = false;
-  let shown = null;  // what the model was built from: { stick, thickness_m, h_m, com, wings }
+  let shown = null; // what the model was built from: { stick, thickness_m, h_m, com, wings }
   let stickMesh = null;
-  let wingParts = [];  // per wing: { outline, scale, mesh }
+  let wingParts = []; // per wing: { outline, scale, mesh }
   const stats = { wingGeometries: 0 };
   let shadowRadius_m = 0.08;
 
@@ -173,7 +182,11 @@ export function createView3D(container) {
     const p = result.position_m;
     const o = result.orientation;
     pos.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-    body.position.set(p[3 * j], p[3 * j + 1], p[3 * j + 2]).sub(pos).multiplyScalar(u).add(pos);
+    body.position
+      .set(p[3 * j], p[3 * j + 1], p[3 * j + 2])
+      .sub(pos)
+      .multiplyScalar(u)
+      .add(pos);
     qa.set(o[4 * i + 1], o[4 * i + 2], o[4 * i + 3], o[4 * i]);
     qb.set(o[4 * j + 1], o[4 * j + 2], o[4 * j + 3], o[4 * j]);
     body.quaternion.slerpQuaternions(qa, qb, u);
@@ -234,15 +247,17 @@ export function createView3D(container) {
 
   // the stick's mesh, rebuilt only when its size changed
   function placeStick(stick) {
-    if (shown && shown.stick.length_mm === stick.length_mm && shown.stick.diameter_mm === stick.diameter_mm) return;
+    if (shown && shown.stick.length_mm === stick.length_mm && shown.stick.diameter_mm === stick.diameter_mm)
+      return;
     if (stickMesh) {
       stickMesh.geometry.dispose();
       model.remove(stickMesh);
     }
     const length_m = stick.length_mm * kMm;
     stickMesh = new THREE.Mesh(
-      new THREE.CylinderGeometry(stick.diameter_mm * kMm / 2, stick.diameter_mm * kMm / 2, length_m, 20),
-      materials.stick);
+      new THREE.CylinderGeometry((stick.diameter_mm * kMm) / 2, (stick.diameter_mm * kMm) / 2, length_m, 20),
+      materials.stick,
+    );
     stickMesh.position.y = length_m / 2;
     model.add(stickMesh);
   }
@@ -278,13 +293,23 @@ export function createView3D(container) {
 
   // the copter as shown is built from exactly these values
   function sameCopter(a, b) {
-    return a.stick.length_mm === b.stick.length_mm && a.stick.diameter_mm === b.stick.diameter_mm &&
-      a.thickness_m === b.thickness_m && a.h_m === b.h_m && a.com.every((x, i) => x === b.com[i]) &&
-      a.wings.length === b.wings.length && a.wings.every((w, j) => {
+    return (
+      a.stick.length_mm === b.stick.length_mm &&
+      a.stick.diameter_mm === b.stick.diameter_mm &&
+      a.thickness_m === b.thickness_m &&
+      a.h_m === b.h_m &&
+      a.com.every((x, i) => x === b.com[i]) &&
+      a.wings.length === b.wings.length &&
+      a.wings.every((w, j) => {
         const v = b.wings[j];
-        return w.mounting_direction_deg === v.mounting_direction_deg && w.mounting_angle_deg === v.mounting_angle_deg &&
-          (w.scale ?? 1) === (v.scale ?? 1) && sameOutline(w.outline_mm, v.outline_mm);
-      });
+        return (
+          w.mounting_direction_deg === v.mounting_direction_deg &&
+          w.mounting_angle_deg === v.mounting_angle_deg &&
+          (w.scale ?? 1) === (v.scale ?? 1) &&
+          sameOutline(w.outline_mm, v.outline_mm)
+        );
+      })
+    );
   }
 
   const resizeObserver = new ResizeObserver(() => {
@@ -302,8 +327,13 @@ export function createView3D(container) {
     /// Shows the copter of a design file object (mm, degrees) and its mass properties.
     setDesign(design, massProps) {
       // the app calls this on every update; an unchanged copter keeps its flight playing
-      const next = { stick: design.stick, thickness_m: design.board.thickness_mm * kMm,
-        h_m: design.wing_height_mm * kMm, com: massProps.center_of_mass_m, wings: design.wings };
+      const next = {
+        stick: design.stick,
+        thickness_m: design.board.thickness_mm * kMm,
+        h_m: design.wing_height_mm * kMm,
+        com: massProps.center_of_mass_m,
+        wings: design.wings,
+      };
       if (shown && sameCopter(shown, next)) return;
       clearFlight();
       placeStick(design.stick);
@@ -339,8 +369,10 @@ export function createView3D(container) {
       clearFlight();
       const n = result.t.length;
       if (n === 0) return;
-      trailGeometry.setAttribute('position',
-        new THREE.BufferAttribute(Float32Array.from(result.position_m), 3));
+      trailGeometry.setAttribute(
+        'position',
+        new THREE.BufferAttribute(Float32Array.from(result.position_m), 3),
+      );
       trailGeometry.setDrawRange(0, 1);
       trail.visible = true;
       if (result.failed && result.failure_time_s != null) {
@@ -353,7 +385,9 @@ export function createView3D(container) {
       for (let i = 0; i < n; i++) box.expandByPoint(pos.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]));
       box.expandByScalar(copterBox.getSize(new THREE.Vector3()).length() / 2);
       const center = box.getCenter(new THREE.Vector3());
-      box.union(new THREE.Box3().setFromCenterAndSize(center, new THREE.Vector3().setScalar(kMinFlightView_m)));
+      box.union(
+        new THREE.Box3().setFromCenterAndSize(center, new THREE.Vector3().setScalar(kMinFlightView_m)),
+      );
       box.min.y = Math.max(box.min.y, 0);
       frameBox(box);
       flight = { result, startMs: -1, cursor: 0, trailEnd: 0 };
@@ -405,7 +439,10 @@ const kShownTolerance_mm = 0.1;
 // takes about 0.3 s for an outline of 1000 points.
 function wingGeometry(wing, thickness_m) {
   const s = (wing.scale ?? 1) * kMm;
-  const outline = wing.outline_mm.length > kShownExactUpTo ? simplify(wing.outline_mm, kShownTolerance_mm) : wing.outline_mm;
+  const outline =
+    wing.outline_mm.length > kShownExactUpTo
+      ? simplify(wing.outline_mm, kShownTolerance_mm)
+      : wing.outline_mm;
   let contour = outline.map(([x, y]) => new THREE.Vector2(x * s, y * s));
   if (THREE.ShapeUtils.isClockWise(contour)) contour = contour.reverse();
   const n = contour.length;
@@ -423,7 +460,8 @@ function wingGeometry(wing, thickness_m) {
     put(n + i, p, -half, 0, 0, -1);
   });
   for (const [a, b, c] of THREE.ShapeUtils.triangulateShape(contour, [])) {
-    const area = (contour[b].x - contour[a].x) * (contour[c].y - contour[a].y) -
+    const area =
+      (contour[b].x - contour[a].x) * (contour[c].y - contour[a].y) -
       (contour[c].x - contour[a].x) * (contour[b].y - contour[a].y);
     const [p, q] = area >= 0 ? [b, c] : [c, b];
     index.push(a, p, q, n + a, n + q, n + p);
@@ -455,7 +493,10 @@ function wingMatrix(wing, h_m) {
   const theta = THREE.MathUtils.degToRad(wing.mounting_angle_deg);
   const r = new THREE.Vector3(Math.cos(phi), 0, -Math.sin(phi));
   const t = new THREE.Vector3(-Math.sin(phi), 0, -Math.cos(phi));
-  const c = t.clone().multiplyScalar(Math.cos(theta)).add(new THREE.Vector3(0, Math.sin(theta), 0));
+  const c = t
+    .clone()
+    .multiplyScalar(Math.cos(theta))
+    .add(new THREE.Vector3(0, Math.sin(theta), 0));
   const n = new THREE.Vector3().crossVectors(r, c);
   return new THREE.Matrix4().makeBasis(r, c, n).setPosition(0, h_m, 0);
 }
@@ -471,7 +512,8 @@ function positionAt(result, time_s) {
   return new THREE.Vector3(
     p[3 * i] + u * (p[3 * j] - p[3 * i]),
     p[3 * i + 1] + u * (p[3 * j + 1] - p[3 * i + 1]),
-    p[3 * i + 2] + u * (p[3 * j + 2] - p[3 * i + 2]));
+    p[3 * i + 2] + u * (p[3 * j + 2] - p[3 * i + 2]),
+  );
 }
 
 // a red X with a white outline, drawn once into a texture for the failure marker
@@ -479,7 +521,10 @@ function crossTexture() {
   const canvas = el('canvas', { width: 64, height: 64 });
   const g = canvas.getContext('2d');
   g.lineCap = 'round';
-  for (const [color, width] of [['#fff', 16], [kFailColor, 9]]) {
+  for (const [color, width] of [
+    ['#fff', 16],
+    [kFailColor, 9],
+  ]) {
     g.strokeStyle = color;
     g.lineWidth = width;
     g.beginPath();

@@ -6,7 +6,11 @@ import { translated } from '../i18n/i18n.mjs';
 import '../i18n/messages/app.mjs';
 
 export const kNoView3D = Object.freeze({
-  setDesign() {}, playFlight() {}, stopFlight() {}, isPlaying: () => false, dispose() {},
+  setDesign() {},
+  playFlight() {},
+  stopFlight() {},
+  isPlaying: () => false,
+  dispose() {},
 });
 
 function placeholder(box, key) {

@@ -31,8 +31,10 @@ addMessages('en', {
   'app.zoomIn': 'Zoom in',
   'app.fit': 'Fit',
   'app.fitLabel': 'Show the whole copter',
-  'app.editorLabel': 'Top view of the copter. Draw wings here. Arrow keys turn the chosen wing, Delete removes it.',
-  'app.editorKeys': 'Click a wing to choose it, drag its outer part to turn it around the stick. Arrow keys: turn 1°. ' +
+  'app.editorLabel':
+    'Top view of the copter. Draw wings here. Arrow keys turn the chosen wing, Delete removes it.',
+  'app.editorKeys':
+    'Click a wing to choose it, drag its outer part to turn it around the stick. Arrow keys: turn 1°. ' +
     'Delete: remove. Wheel or pinch: zoom. Right-drag or two fingers: move the view.',
   'app.howItFlies': 'How it flies',
   'app.graphLabel': 'Flight graph: height and spin against time',
@@ -61,7 +63,8 @@ addMessages('en', {
   'app.closeLabel': 'Close this message',
   'app.details': 'Details',
   'app.commitRefused': 'That change would break the copter, so it was not made.',
-  'app.openFailed': '"{label}" could not be opened: it is not a copter design this app can read. Your design is unchanged.',
+  'app.openFailed':
+    '"{label}" could not be opened: it is not a copter design this app can read. Your design is unchanged.',
   'app.opened': 'Opened "{name}".',
   'app.saved': 'Saved as {file} in your downloads.',
   'app.newDone': 'A new design: a bare stick. Draw a wing! (Undo brings the old one back.)',
@@ -107,8 +110,10 @@ addMessages('ja', {
   'app.zoomIn': 'おおきく 見る',
   'app.fit': 'ぜんぶ',
   'app.fitLabel': '竹とんぼ ぜんぶを 見る',
-  'app.editorLabel': '竹とんぼを 上から 見た図。ここに はねを かきます。やじるしキーで えらんだ はねを まわし、Delete で けします。',
-  'app.editorKeys': 'はねを クリックして えらび、はねの 外がわを ドラッグして ぼうの まわりに まわします。やじるしキー：1° まわす。' +
+  'app.editorLabel':
+    '竹とんぼを 上から 見た図。ここに はねを かきます。やじるしキーで えらんだ はねを まわし、Delete で けします。',
+  'app.editorKeys':
+    'はねを クリックして えらび、はねの 外がわを ドラッグして ぼうの まわりに まわします。やじるしキー：1° まわす。' +
     'Delete：けす。ホイールか ピンチ：ズーム。右ドラッグか 2本の ゆび：図を うごかす。',
   'app.howItFlies': 'どう とぶかな',
   'app.graphLabel': 'とびかたの グラフ：時間ごとの たかさと 回てん',
@@ -137,16 +142,21 @@ addMessages('ja', {
   'app.closeLabel': 'この おしらせを とじる',
   'app.details': 'くわしく',
   'app.commitRefused': 'そう かえると 竹とんぼが こわれるので、かえませんでした。',
-  'app.openFailed': '「{label}」を ひらけませんでした。この アプリで よめる 竹とんぼの デザインでは ありません。いまの デザインは そのままです。',
+  'app.openFailed':
+    '「{label}」を ひらけませんでした。この アプリで よめる 竹とんぼの デザインでは ありません。いまの デザインは そのままです。',
   'app.opened': '「{name}」を ひらきました。',
   'app.saved': '{file} として ダウンロードに ほぞんしました。',
-  'app.newDone': 'あたらしい デザイン：ぼうだけです。はねを かこう！（「もどす」で まえの デザインに もどれます）',
+  'app.newDone':
+    'あたらしい デザイン：ぼうだけです。はねを かこう！（「もどす」で まえの デザインに もどれます）',
   'app.noFlight': 'まだ とばせる ものが ありません。さきに はねを かいてね。',
   'app.startFailed': 'はじめる ときに うまく いきませんでした。ページを 読みこみ なおしてね。',
-  'app.engineMissing': 'とぶ ようすを 計算する プログラムが まだ できていません（もう いちど "npm start" を 実行してね）。',
+  'app.engineMissing':
+    'とぶ ようすを 計算する プログラムが まだ できていません（もう いちど "npm start" を 実行してね）。',
   'app.fileTooBig': '「{name}」は デザインの ファイルに しては 大きすぎます（1 MB より 大きい）。',
-  'app.examplesFailed': 'おてほんの リストを 読みこめませんでした。つながりを たしかめて、読みこみ なおしてね。',
-  'app.exampleFailed': 'おてほん「{file}」を 読みこめませんでした。つながりを たしかめて、もう いちど やってみてね。',
+  'app.examplesFailed':
+    'おてほんの リストを 読みこめませんでした。つながりを たしかめて、読みこみ なおしてね。',
+  'app.exampleFailed':
+    'おてほん「{file}」を 読みこめませんでした。つながりを たしかめて、もう いちど やってみてね。',
   'app.graphMissing': 'とびかたの グラフを ここに 出せませんでした。',
   'app.view3dMissing': '3D の 図を ここに 出せませんでした。',
   'app.noWebGL': 'この ブラウザでは 3D の 図は 見られません（WebGL が ありません）。',

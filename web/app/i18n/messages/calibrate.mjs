@@ -3,7 +3,8 @@ import { addMessages } from '../i18n.mjs';
 
 addMessages('en', {
   'calibrate.title': 'Calibrate with real flights',
-  'calibrate.intro': 'Film a few flights and write down what you saw. The computer then learns how ' +
+  'calibrate.intro':
+    'Film a few flights and write down what you saw. The computer then learns how ' +
     'the air pushes on the wings, so that the flight graph matches real life better.',
   'calibrate.kept': 'The flight graph uses the air model you learned earlier (kept in this browser).',
   'calibrate.forget': 'Use the standard air model',
@@ -36,8 +37,10 @@ addMessages('en', {
   'calibrate.radS': '{spin} rad/s',
   'calibrate.pickFlights': 'Pick the flights file (.flights.json or .csv) too.',
   'calibrate.readFailed': '"{label}" could not be read, so nothing changed.',
-  'calibrate.loaded.one': 'Loaded "{name}": {count} flight, {learn} to learn from and {check} kept back to check.',
-  'calibrate.loaded.other': 'Loaded "{name}": {count} flights, {learn} to learn from and {check} kept back to check.',
+  'calibrate.loaded.one':
+    'Loaded "{name}": {count} flight, {learn} to learn from and {check} kept back to check.',
+  'calibrate.loaded.other':
+    'Loaded "{name}": {count} flights, {learn} to learn from and {check} kept back to check.',
   'calibrate.synthetic': 'These flights were made up by the computer, not filmed: good for trying it out.',
   'calibrate.noTraining': '"{label}" has no flight to learn from (every flight has role "validation").',
   'calibrate.exampleLabel': 'example flights',
@@ -54,7 +57,8 @@ addMessages('en', {
   'calibrate.learned': 'Learned a new air model in {seconds} s.',
   'calibrate.usedNow': 'The flight graph uses it now.',
   'calibrate.chooseLearned': 'Choose "Learned" below to use it in the flight graph.',
-  'calibrate.chartLabel': 'Flight {name}: height and spin against time. Dots: filmed. ' +
+  'calibrate.chartLabel':
+    'Flight {name}: height and spin against time. Dots: filmed. ' +
     'Dashed line: standard air model. Solid line: learned air model.',
   'calibrate.cannotUse': 'The learned air model could not be used.',
   'calibrate.nowLearned': 'The flight graph now uses the learned air model.',
@@ -66,13 +70,15 @@ addMessages('en', {
 
 addMessages('ja', {
   'calibrate.title': 'ほんものの とびかたに あわせる',
-  'calibrate.intro': 'なんかいか とぶ ところを どうがに とって、見た ことを 書きこもう。' +
+  'calibrate.intro':
+    'なんかいか とぶ ところを どうがに とって、見た ことを 書きこもう。' +
     'コンピューターが 空気が はねを おす ようすを 学んで、グラフが ほんものに 近づきます。',
   'calibrate.kept': 'グラフは、まえに 学んだ 空気の モデルを つかっています（この ブラウザに ほぞん）。',
   'calibrate.forget': 'ふつうの 空気の モデルに もどす',
   'calibrate.example': 'おてほんの とびかたで ためす',
   'calibrate.open': 'とびかたの ファイルを ひらく…',
-  'calibrate.openTitle': '.flights.json か .csv ファイルを、その 中に 書いてある デザインの ファイルと いっしょに えらんでね',
+  'calibrate.openTitle':
+    '.flights.json か .csv ファイルを、その 中に 書いてある デザインの ファイルと いっしょに えらんでね',
   'calibrate.fileInput': 'とびかたの ファイル（と その デザインの ファイル）',
   'calibrate.noneLoaded': 'まだ とびかたを 読みこんでいません。',
   'calibrate.detail': 'こまかさ',
@@ -97,23 +103,31 @@ addMessages('ja', {
   'calibrate.radS': '{spin} rad/s',
   'calibrate.pickFlights': 'とびかたの ファイル（.flights.json か .csv）も えらんでね。',
   'calibrate.readFailed': '「{label}」を 読めなかったので、なにも かわっていません。',
-  'calibrate.loaded.other': '「{name}」を 読みこみました：とびかた {count}こ、学ぶ もの {learn}こ、たしかめ用 {check}こ。',
-  'calibrate.synthetic': 'これは コンピューターが つくった とびかたで、どうがでは ありません。ためしに つかうのに ちょうど いいよ。',
-  'calibrate.noTraining': '「{label}」には 学べる とびかたが ありません（ぜんぶ "validation" に なっています）。',
+  'calibrate.loaded.other':
+    '「{name}」を 読みこみました：とびかた {count}こ、学ぶ もの {learn}こ、たしかめ用 {check}こ。',
+  'calibrate.synthetic':
+    'これは コンピューターが つくった とびかたで、どうがでは ありません。ためしに つかうのに ちょうど いいよ。',
+  'calibrate.noTraining':
+    '「{label}」には 学べる とびかたが ありません（ぜんぶ "validation" に なっています）。',
   'calibrate.exampleLabel': 'おてほんの とびかた',
-  'calibrate.exampleFailed': 'おてほんの とびかたを 読みこめませんでした。つながりを たしかめて、もう いちど やってみてね。',
-  'calibrate.needsDesign': 'デザインの ファイル「{path}」が いります。とびかたの ファイルと いっしょに えらんでね',
+  'calibrate.exampleFailed':
+    'おてほんの とびかたを 読みこめませんでした。つながりを たしかめて、もう いちど やってみてね。',
+  'calibrate.needsDesign':
+    'デザインの ファイル「{path}」が いります。とびかたの ファイルと いっしょに えらんでね',
   'calibrate.failed': 'うまく 学べなかったので、なにも かわっていません。',
-  'calibrate.stage': '学んでいます… {parts} の うち {part}、{tries} 回 ためした、ずれ {error}（小さいほど よい）',
+  'calibrate.stage':
+    '学んでいます… {parts} の うち {part}、{tries} 回 ためした、ずれ {error}（小さいほど よい）',
   'calibrate.detailRange': 'こまかさは 1 から {max} までの 数に してね。',
   'calibrate.starting': 'はじめています…',
   'calibrate.stopping': 'とめています… いちばん よい ものを のこします',
   'calibrate.stopped': 'とめました。こんかいは なにも 学んでいません。',
-  'calibrate.stoppedEarly.other': 'とちゅうで とめました：いままでで いちばん よい 空気の モデルを のこしました（{count} だんかい）。',
+  'calibrate.stoppedEarly.other':
+    'とちゅうで とめました：いままでで いちばん よい 空気の モデルを のこしました（{count} だんかい）。',
   'calibrate.learned': '{seconds} びょうで あたらしい 空気の モデルを 学びました。',
   'calibrate.usedNow': 'グラフは いま それを つかっています。',
   'calibrate.chooseLearned': 'グラフで つかうには、下の「学んだ もの」を えらんでね。',
-  'calibrate.chartLabel': 'とびかた {name}：時間ごとの 高さと 回てん。点：どうが。' +
+  'calibrate.chartLabel':
+    'とびかた {name}：時間ごとの 高さと 回てん。点：どうが。' +
     'てんせん：ふつうの 空気の モデル。ふつうの 線：学んだ 空気の モデル。',
   'calibrate.cannotUse': '学んだ 空気の モデルを つかえませんでした。',
   'calibrate.nowLearned': 'グラフは いま 学んだ 空気の モデルを つかっています。',

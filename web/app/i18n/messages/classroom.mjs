@@ -3,7 +3,8 @@ import { addMessages } from '../i18n.mjs';
 
 addMessages('en', {
   'classroom.joinTitle': 'Join your class',
-  'classroom.privacy': 'No account and no password. Only the name you type here is kept, on your teacher\'s computer, for this class. Use your first name or a nickname.',
+  'classroom.privacy':
+    "No account and no password. Only the name you type here is kept, on your teacher's computer, for this class. Use your first name or a nickname.",
   'classroom.code': 'Class code (on the board)',
   'classroom.name': 'Your name',
   'classroom.join': 'Join',
@@ -20,7 +21,8 @@ addMessages('en', {
   'classroom.joinFirst': 'Join the class first, then send your copter.',
   'classroom.joinNow': 'Join the class',
   'classroom.teacherTitle': 'Class gallery: teacher',
-  'classroom.noKey': 'Open this page with the teacher link printed when the class server started (it ends with #key=...).',
+  'classroom.noKey':
+    'Open this page with the teacher link printed when the class server started (it ends with #key=...).',
   'classroom.sort': 'Sort',
   'classroom.sortFlight': 'Longest flight',
   'classroom.sortClimb': 'Highest climb',
@@ -37,7 +39,8 @@ addMessages('en', {
   'classroom.choose': 'Choose for cutting',
   'classroom.chooseAll': 'Choose all shown',
   'classroom.cutTitle': 'Cutting job for the class',
-  'classroom.cutHint': 'Every wing of the chosen copters, packed onto laser sheets, each labelled with the name and wing number; a build sheet and a joint to 3D-print for each child.',
+  'classroom.cutHint':
+    'Every wing of the chosen copters, packed onto laser sheets, each labelled with the name and wing number; a build sheet and a joint to 3D-print for each child.',
   'classroom.sheet': 'Laser sheet',
   'classroom.sheetCustom': 'Custom laser bed',
   'classroom.width': 'Width (mm)',
@@ -46,7 +49,8 @@ addMessages('en', {
   'classroom.cutRun': 'Make the cutting job ({count} chosen)',
   'classroom.cutPreview': 'Show the sheets',
   'classroom.cutNone': 'Choose some entries first (the boxes on the left).',
-  'classroom.cutReport': '{pieces} wings from {entries} copters on {sheets} sheets, at least {gap} mm apart: {use} % of the material used. Made in {seconds} s.',
+  'classroom.cutReport':
+    '{pieces} wings from {entries} copters on {sheets} sheets, at least {gap} mm apart: {use} % of the material used. Made in {seconds} s.',
   'classroom.cutProblems': 'Left out of the build files: {list}',
   'classroom.cutSaved': 'Saved class-cutting-job.zip in your downloads.',
   'classroom.sheetAlt': 'Laser sheet {n} of {total}',
@@ -54,7 +58,8 @@ addMessages('en', {
 
 addMessages('ja', {
   'classroom.joinTitle': 'クラスに 入る',
-  'classroom.privacy': 'アカウントも パスワードも いりません。ここに 書いた 名前だけが、このクラスのために 先生の コンピューターに のこります。下の名前か ニックネームを 書いてね。',
+  'classroom.privacy':
+    'アカウントも パスワードも いりません。ここに 書いた 名前だけが、このクラスのために 先生の コンピューターに のこります。下の名前か ニックネームを 書いてね。',
   'classroom.code': 'クラスの コード（こくばんに あるよ）',
   'classroom.name': 'あなたの 名前',
   'classroom.join': '入る',
@@ -88,7 +93,8 @@ addMessages('ja', {
   'classroom.choose': 'きりだす ものを えらぶ',
   'classroom.chooseAll': 'みえている ものを ぜんぶ えらぶ',
   'classroom.cutTitle': 'クラスの きりだし',
-  'classroom.cutHint': 'えらんだ 竹とんぼの はねを ぜんぶ レーザーの シートに ならべ、名前と はねの 番号を つけます。一人ずつの つくりかたシートと 3Dプリントの ジョイントも つくります。',
+  'classroom.cutHint':
+    'えらんだ 竹とんぼの はねを ぜんぶ レーザーの シートに ならべ、名前と はねの 番号を つけます。一人ずつの つくりかたシートと 3Dプリントの ジョイントも つくります。',
   'classroom.sheet': 'レーザーの シート',
   'classroom.sheetCustom': 'じぶんで きめる 大きさ',
   'classroom.width': 'よこ (mm)',
@@ -97,7 +103,8 @@ addMessages('ja', {
   'classroom.cutRun': 'きりだしを つくる（{count} こ えらんだ）',
   'classroom.cutPreview': 'シートを 見る',
   'classroom.cutNone': 'さきに 左の しかくで えらんでください。',
-  'classroom.cutReport': '{entries} この 竹とんぼの はね {pieces} まいを {sheets} まいの シートに {gap} mm いじょう はなして ならべました：ざいりょうの {use} % を つかいます。{seconds} びょう かかりました。',
+  'classroom.cutReport':
+    '{entries} この 竹とんぼの はね {pieces} まいを {sheets} まいの シートに {gap} mm いじょう はなして ならべました：ざいりょうの {use} % を つかいます。{seconds} びょう かかりました。',
   'classroom.cutProblems': 'つくれなかった もの：{list}',
   'classroom.cutSaved': 'class-cutting-job.zip を ダウンロードに ほぞんしました。',
   'classroom.sheetAlt': 'レーザーの シート {n} / {total}',

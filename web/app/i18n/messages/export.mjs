@@ -16,22 +16,28 @@ addMessages('en', {
   'export.paperTitle': 'The paper in your printer',
   'export.paper.a4': 'A4',
   'export.paper.letter': 'Letter',
-  'export.savedSheetPages': 'Saved {file} in your downloads: {pages} pages, one SVG each. Print them at 100% (actual size).',
-  'export.printOpenedPages': 'The build sheet opened in a new window: {pages} pages. Print them at 100% (actual size), then tape the wing pages together.',
+  'export.savedSheetPages':
+    'Saved {file} in your downloads: {pages} pages, one SVG each. Print them at 100% (actual size).',
+  'export.printOpenedPages':
+    'The build sheet opened in a new window: {pages} pages. Print them at 100% (actual size), then tape the wing pages together.',
   'export.print': 'Print build sheet…',
   'export.printTitle': 'Opens the build sheet in a new window and its print dialog',
-  'export.popupBlocked': 'the browser blocked the new window; allow pop-ups for this page, or download the build sheet',
+  'export.popupBlocked':
+    'the browser blocked the new window; allow pop-ups for this page, or download the build sheet',
   'export.sheetWindowTitle': '{name}: build sheet',
-  'export.noEngine': 'Exporting needs the flight simulator, which did not load. Reload the page to try again.',
+  'export.noEngine':
+    'Exporting needs the flight simulator, which did not load. Reload the page to try again.',
   'export.savedWings': 'Saved {file} in your downloads: cut the red lines, engrave the black.',
   'export.savedSheet': 'Saved {file} in your downloads. Print it at 100% (actual size).',
   'export.printOpened': 'The build sheet opened in a new window. Print it at 100% (actual size).',
   'export.makingJoint': 'Making the joint…',
   'export.savedJoint': 'Saved {file} in your downloads. Print it standing on its flat bottom, as exported.',
-  'export.wingsFailed': 'The wing patterns could not be made, so nothing was saved. Your design is unchanged.',
+  'export.wingsFailed':
+    'The wing patterns could not be made, so nothing was saved. Your design is unchanged.',
   'export.jointFailed': 'The joint could not be made, so nothing was saved. Your design is unchanged.',
   'export.sheetFailed': 'The build sheet could not be made, so nothing was saved. Your design is unchanged.',
-  'export.printFailed': 'The build sheet could not be made, so nothing was printed. Your design is unchanged.',
+  'export.printFailed':
+    'The build sheet could not be made, so nothing was printed. Your design is unchanged.',
 });
 
 addMessages('ja', {
@@ -49,20 +55,29 @@ addMessages('ja', {
   'export.paperTitle': 'プリンターに 入っている かみ',
   'export.paper.a4': 'A4',
   'export.paper.letter': 'レター',
-  'export.savedSheetPages': '{file} を ダウンロードに ほぞんしました：{pages} ページ、1 ページずつの SVG です。100%（じっさいの 大きさ）で いんさつしてね。',
-  'export.printOpenedPages': '組み立て図が あたらしい まどで ひらきました：{pages} ページ。100%（じっさいの 大きさ）で いんさつして、はねの ページを テープで つなげてね。',
+  'export.savedSheetPages':
+    '{file} を ダウンロードに ほぞんしました：{pages} ページ、1 ページずつの SVG です。100%（じっさいの 大きさ）で いんさつしてね。',
+  'export.printOpenedPages':
+    '組み立て図が あたらしい まどで ひらきました：{pages} ページ。100%（じっさいの 大きさ）で いんさつして、はねの ページを テープで つなげてね。',
   'export.print': '組み立て図を いんさつ…',
   'export.printTitle': '組み立て図を あたらしい まどで ひらいて、いんさつの 画面を 出します',
-  'export.popupBlocked': 'ブラウザが あたらしい まどを ふせぎました。この ページの ポップアップを ゆるすか、組み立て図を ダウンロードしてね',
+  'export.popupBlocked':
+    'ブラウザが あたらしい まどを ふせぎました。この ページの ポップアップを ゆるすか、組み立て図を ダウンロードしてね',
   'export.sheetWindowTitle': '{name}：組み立て図',
-  'export.noEngine': 'ファイルを つくるには、とぶ ようすを 計算する プログラムが ひつようですが、読みこめませんでした。ページを 読みこみ なおしてね。',
+  'export.noEngine':
+    'ファイルを つくるには、とぶ ようすを 計算する プログラムが ひつようですが、読みこめませんでした。ページを 読みこみ なおしてね。',
   'export.savedWings': '{file} を ダウンロードに ほぞんしました：赤い 線を 切り、黒い 線を ほってね。',
-  'export.savedSheet': '{file} を ダウンロードに ほぞんしました。100%（じっさいの 大きさ）で いんさつしてね。',
-  'export.printOpened': '組み立て図が あたらしい まどで ひらきました。100%（じっさいの 大きさ）で いんさつしてね。',
+  'export.savedSheet':
+    '{file} を ダウンロードに ほぞんしました。100%（じっさいの 大きさ）で いんさつしてね。',
+  'export.printOpened':
+    '組み立て図が あたらしい まどで ひらきました。100%（じっさいの 大きさ）で いんさつしてね。',
   'export.makingJoint': 'つぎてを つくっています…',
-  'export.savedJoint': '{file} を ダウンロードに ほぞんしました。出てきた 向きの まま、たいらな そこを 下にして いんさつしてね。',
-  'export.wingsFailed': 'はねの 型紙が つくれなかったので、なにも ほぞんしていません。デザインは そのままです。',
+  'export.savedJoint':
+    '{file} を ダウンロードに ほぞんしました。出てきた 向きの まま、たいらな そこを 下にして いんさつしてね。',
+  'export.wingsFailed':
+    'はねの 型紙が つくれなかったので、なにも ほぞんしていません。デザインは そのままです。',
   'export.jointFailed': 'つぎてが つくれなかったので、なにも ほぞんしていません。デザインは そのままです。',
-  'export.sheetFailed': '組み立て図が つくれなかったので、なにも ほぞんしていません。デザインは そのままです。',
+  'export.sheetFailed':
+    '組み立て図が つくれなかったので、なにも ほぞんしていません。デザインは そのままです。',
   'export.printFailed': '組み立て図が つくれなかったので、いんさつしていません。デザインは そのままです。',
 });

@@ -5,15 +5,19 @@ addMessages('en', {
   'live.refining': 'refining…',
   'live.roughMark': 'model is rough here',
   // the model's limit (the core's model_limit) and from when it holds no more
-  'live.roughNote.fast descent': 'From {time} on it falls faster than its wings turn; the model is rough here (dashed line).',
-  'live.roughNote.spin decayed': 'From {time} on it has stopped spinning and falls; the model is rough here (dashed line).',
+  'live.roughNote.fast descent':
+    'From {time} on it falls faster than its wings turn; the model is rough here (dashed line).',
+  'live.roughNote.spin decayed':
+    'From {time} on it has stopped spinning and falls; the model is rough here (dashed line).',
   'live.stopped': 'The live flight stopped ({problem}); it starts again with your next change.',
 });
 
 addMessages('ja', {
   'live.refining': 'けいさんちゅう…',
   'live.roughMark': 'ここからは だいたいの よそう',
-  'live.roughNote.fast descent': '{time}からは はねが回るより はやく おちていきます。ここからの よそうは だいたいです(点線)。',
-  'live.roughNote.spin decayed': '{time}からは 回るのが止まって おちていきます。ここからの よそうは だいたいです(点線)。',
+  'live.roughNote.fast descent':
+    '{time}からは はねが回るより はやく おちていきます。ここからの よそうは だいたいです(点線)。',
+  'live.roughNote.spin decayed':
+    '{time}からは 回るのが止まって おちていきます。ここからの よそうは だいたいです(点線)。',
   'live.stopped': 'とぶようすの けいさんが 止まりました({problem})。つぎに かえると また はじまります。',
 });

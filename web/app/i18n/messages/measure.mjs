@@ -3,7 +3,8 @@ import { addMessages } from '../i18n.mjs';
 
 addMessages('en', {
   'measure.title': 'Measure real flights',
-  'measure.intro': 'Time your flights with the stopwatch, or film one and mark the video. ' +
+  'measure.intro':
+    'Time your flights with the stopwatch, or film one and mark the video. ' +
     'Then the computer can compare its flights with yours and learn from them.',
   'measure.video.button': 'Mark a video…',
   'measure.dialog.title': 'Mark a filmed flight',
@@ -27,10 +28,13 @@ addMessages('en', {
   'measure.tool.high': 'Upper mark',
   'measure.tool.copter': 'Copter centre',
   'measure.tool.tip': 'Blade tip',
-  'measure.tool.low.hint': 'Click a mark of known height low in the picture, e.g. the launch pad or the floor.',
+  'measure.tool.low.hint':
+    'Click a mark of known height low in the picture, e.g. the launch pad or the floor.',
   'measure.tool.high.hint': 'Click a mark of known height higher up, e.g. a tape 1 m above the lower one.',
-  'measure.tool.copter.hint': 'Click the middle of the copter. Mark the frames just before and after too: that gives its speed.',
-  'measure.tool.tip.hint': 'Click the end of one blade (always the same one), on two frames next to each other: that gives the spin.',
+  'measure.tool.copter.hint':
+    'Click the middle of the copter. Mark the frames just before and after too: that gives its speed.',
+  'measure.tool.tip.hint':
+    'Click the end of one blade (always the same one), on two frames next to each other: that gives the spin.',
   'measure.scale.lowHeight': 'Lower mark height (m)',
   'measure.scale.highHeight': 'Upper mark height (m)',
   'measure.scale.missing': 'First mark the scale: two marks of known height.',
@@ -75,7 +79,8 @@ addMessages('en', {
   'measure.log.removeOf': 'Remove this flight of "{name}"',
   'measure.log.badPeak': 'The highest point must be between 0 and {max} m.',
   'measure.log.export': 'Download the log',
-  'measure.chart.label': 'Chart: predicted time in the air against the measured time, one dot per flight. ' +
+  'measure.chart.label':
+    'Chart: predicted time in the air against the measured time, one dot per flight. ' +
     'Grey rings: standard air model. Blue dots: learned air model. On the dashed line the prediction is right.',
   'measure.chart.measured': 'measured time in the air (s)',
   'measure.chart.predicted': 'predicted (s)',
@@ -94,7 +99,8 @@ addMessages('en', {
 
 addMessages('ja', {
   'measure.title': 'ほんとうの とびかたを はかる',
-  'measure.intro': 'ストップウォッチで とんだ じかんを はかるか、どうがを とって しるしを つけよう。' +
+  'measure.intro':
+    'ストップウォッチで とんだ じかんを はかるか、どうがを とって しるしを つけよう。' +
     'コンピューターが じぶんの よそうと くらべて、そこから まなべるよ。',
   'measure.video.button': 'どうがに しるしを つける…',
   'measure.dialog.title': 'とった どうがに しるしを つける',
@@ -118,8 +124,10 @@ addMessages('ja', {
   'measure.tool.tip': 'はねの さき',
   'measure.tool.low.hint': 'たかさが わかる ひくい めじるしを クリック（とばす だい や ゆか など）。',
   'measure.tool.high.hint': 'たかさが わかる うえの めじるしを クリック（したから 1m うえの テープ など）。',
-  'measure.tool.copter.hint': 'コプターの まんなかを クリック。 すぐ まえと あとの コマにも つけると はやさが わかるよ。',
-  'measure.tool.tip.hint': 'おなじ はねの さきを、となりあう 2つの コマで クリック。 まわる はやさが わかるよ。',
+  'measure.tool.copter.hint':
+    'コプターの まんなかを クリック。 すぐ まえと あとの コマにも つけると はやさが わかるよ。',
+  'measure.tool.tip.hint':
+    'おなじ はねの さきを、となりあう 2つの コマで クリック。 まわる はやさが わかるよ。',
   'measure.scale.lowHeight': 'したの めじるしの たかさ（m）',
   'measure.scale.highHeight': 'うえの めじるしの たかさ（m）',
   'measure.scale.missing': 'まず ものさしを つけよう: たかさが わかる めじるしを 2つ。',
@@ -142,8 +150,10 @@ addMessages('ja', {
   'measure.flightName.default': 'とった ひこう',
   'measure.designNote': 'エディターの デザイン「{name}」の ひこうとして のこします。',
   'measure.save': 'この ひこうを のこす',
-  'measure.save.fewSnapshots': 'コマを 2つ いじょう とってね。 はじめの コマが スタートで、ほかの コマで たしかめます。',
-  'measure.save.noHeight': 'コマ {frame} には まだ たかさが ありません。 コプターに しるしを つけてね（ものさしも）。',
+  'measure.save.fewSnapshots':
+    'コマを 2つ いじょう とってね。 はじめの コマが スタートで、ほかの コマで たしかめます。',
+  'measure.save.noHeight':
+    'コマ {frame} には まだ たかさが ありません。 コプターに しるしを つけてね（ものさしも）。',
   'measure.save.times': 'じかんは コマごとに ふえるように してね。',
   'measure.saved': '「{name}」を {count}コマで のこしました。',
   'measure.log.title': 'ひこう きろく',
@@ -164,7 +174,8 @@ addMessages('ja', {
   'measure.log.removeOf': '「{name}」の この ひこうを けす',
   'measure.log.badPeak': 'いちばん 高い ところは 0 から {max} m までに してね。',
   'measure.log.export': 'きろくを ダウンロード',
-  'measure.chart.label': 'グラフ: よそうした とぶ じかんと はかった じかん。 ひこう 1かいで てん 1つ。' +
+  'measure.chart.label':
+    'グラフ: よそうした とぶ じかんと はかった じかん。 ひこう 1かいで てん 1つ。' +
     'はいいろの わ: ふつうの 空気モデル。 あおい てん: まなんだ 空気モデル。 てんせんの うえなら よそうが ぴったり。',
   'measure.chart.measured': 'はかった とぶ じかん（びょう）',
   'measure.chart.predicted': 'よそう（びょう）',
@@ -177,5 +188,6 @@ addMessages('ja', {
   'measure.calibrate.label': 'はかった ひこう',
   'measure.calibrate.noExample': 'れいの ひこうを よみこめませんでした: {reason}',
   'measure.downloaded': 'ダウンロードに {file} として ほぞんしました。',
-  'measure.store.failed': 'この ブラウザーは ひこう きろくを のこせません（プライベートモード か いっぱい）。',
+  'measure.store.failed':
+    'この ブラウザーは ひこう きろくを のこせません（プライベートモード か いっぱい）。',
 });

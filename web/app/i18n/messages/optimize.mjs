@@ -25,10 +25,12 @@ addMessages('en', {
   'optimize.before_flight': 'Before optimizing',
   'optimize.nothing_to_optimize': 'There is nothing to optimize yet: draw a wing first.',
   'optimize.failed': 'Optimizing did not work, so your design is unchanged: {reason}',
-  'optimize.design_changed': 'The design changed while it was being optimized, so the result was not applied.',
+  'optimize.design_changed':
+    'The design changed while it was being optimized, so the result was not applied.',
   'optimize.cancelled': 'Optimizing was cancelled. Your design is unchanged.',
   'optimize.cancelled_kept': 'Stopped early: kept the best design so far.',
-  'optimize.nothing_changed': 'Optimize found nothing to change: this design already flies as well as it can nearby.',
+  'optimize.nothing_changed':
+    'Optimize found nothing to change: this design already flies as well as it can nearby.',
   'optimize.undo_hint': 'Undo brings your design back.',
   'optimize.result': '{changes}. {gain}',
   'optimize.list_separator': ', ',
@@ -85,6 +87,7 @@ addMessages('ja', {
   'optimize.change.stick': '棒の 長さ {from} → {to} mm',
   'optimize.change.height': 'はねの 高さ {from} → {to} mm',
   'optimize.gain.flies': 'とぶ 時間 {from} → {to} びょう、高さ {from_height} → {to_height} m まで。',
-  'optimize.gain.was_failing': '前は {from} びょうで たおれました。いまは {to} びょう とんで、{to_height} m まで 上がります。',
+  'optimize.gain.was_failing':
+    '前は {from} びょうで たおれました。いまは {to} びょう とんで、{to_height} m まで 上がります。',
   'optimize.gain.still_failing': 'まだ たおれます（{to} びょう。前は {from} びょう）。',
 });

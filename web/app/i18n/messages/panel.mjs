@@ -17,7 +17,8 @@ addMessages('en', {
   'panel.stickThicknessHint': '(diameter)',
   'panel.stickDensity': 'Stick wood density',
   'panel.paperAir': 'The paper’s air: no downwash',
-  'panel.paperAirHint': 'Flies as the 2017 paper did, as if the wings pushed on still air. Longer and higher than real; for comparing with the paper.',
+  'panel.paperAirHint':
+    'Flies as the 2017 paper did, as if the wings pushed on still air. Longer and higher than real; for comparing with the paper.',
   'panel.boardThickness': 'Wing board thickness',
   'panel.boardDensity': 'Wing board density',
   'panel.boardDensityHint': '(foam board ≈ 250)',
@@ -54,7 +55,8 @@ addMessages('ja', {
   'panel.stickThicknessHint': '（直けい）',
   'panel.stickDensity': 'ぼうの 木の みつど',
   'panel.paperAir': '論文の 空気：下への 風なし',
-  'panel.paperAirHint': '2017年の 論文と 同じように、はねが うごかない 空気を おすと して とばします。ほんとうより 長く 高く とびます。論文と くらべる ときに。',
+  'panel.paperAirHint':
+    '2017年の 論文と 同じように、はねが うごかない 空気を おすと して とばします。ほんとうより 長く 高く とびます。論文と くらべる ときに。',
   'panel.boardThickness': 'はねの 板の あつさ',
   'panel.boardDensity': 'はねの 板の みつど',
   'panel.boardDensityHint': '（スチレンボード ≈ 250）',
@@ -64,7 +66,8 @@ addMessages('ja', {
   'panel.chooseHint': 'はね（または 上の ボタン）を クリックして えらんでね。',
   'panel.noWings': 'まだ はねが ありません。上から 見た図に かいてね。',
   'panel.grams': '{grams} g',
-  'panel.sizeCopies': '「大きさ」は この はねの コピー {count}まい ぜんぶを いっしょに かえます。だから バランスが くずれません。',
+  'panel.sizeCopies':
+    '「大きさ」は この はねの コピー {count}まい ぜんぶを いっしょに かえます。だから バランスが くずれません。',
   'units.deg': '°',
   'units.deg.words': '度',
   'units.percent': '%',

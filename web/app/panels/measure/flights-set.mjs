@@ -22,6 +22,10 @@ export function measuredFlightsFile(measured) {
 
 /// The example set's file object with the measured flights added to its flights.
 export function mergedWithExample(exampleFile, measured) {
-  return { ...exampleFile, name: `${exampleFile.name} + measured`, synthetic: false,
-    flights: [...exampleFile.flights, ...measuredFlightsFile(measured).flights] };
+  return {
+    ...exampleFile,
+    name: `${exampleFile.name} + measured`,
+    synthetic: false,
+    flights: [...exampleFile.flights, ...measuredFlightsFile(measured).flights],
+  };
 }

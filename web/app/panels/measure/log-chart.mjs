@@ -11,7 +11,7 @@ const kInk = '#1f2933';
 const kGrid = '#e3e8ee';
 const kStandard = '#8a96a3';
 const kLearned = '#1c64d8';
-const kPad = { left: 40, right: 12, top: 28, bottom: 34 };  // CSS px
+const kPad = { left: 40, right: 12, top: 28, bottom: 34 }; // CSS px
 const kDot_px = 4;
 const kSteps_s = [0.25, 0.5, 1, 2, 5];
 

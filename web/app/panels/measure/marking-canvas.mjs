@@ -9,8 +9,8 @@ import { centreAt } from './marks.mjs';
 const kScaleColor = '#0a8f3c';
 const kCopterColor = '#d7263d';
 const kTipColor = '#f0a202';
-const kGhost = 0.45;  // opacity of the marks on the neighbouring frames
-const kMark_px = 9;   // ring radius, CSS px
+const kGhost = 0.45; // opacity of the marks on the neighbouring frames
+const kMark_px = 9; // ring radius, CSS px
 
 /// canvas (the picture), video (its source). Returns { draw(view), toVideo(x, y), toClient(p) }.
 export function createMarkingCanvas(canvas, video) {
@@ -95,9 +95,12 @@ export function createMarkingCanvas(canvas, video) {
     ctx.beginPath();
     ctx.arc(centre.x, centre.y, reach * 0.6, rays[0], rays[0] + turn, turn < 0);
     ctx.stroke();
-    const degrees = Math.abs(turn) * 180 / Math.PI;
-    label(t('measure.canvas.turn', { degrees: degrees.toFixed(1), frames: b - a }),
-      { x: centre.x + reach * 0.3, y: centre.y + reach + 12 }, '#7a4f00');
+    const degrees = (Math.abs(turn) * 180) / Math.PI;
+    label(
+      t('measure.canvas.turn', { degrees: degrees.toFixed(1), frames: b - a }),
+      { x: centre.x + reach * 0.3, y: centre.y + reach + 12 },
+      '#7a4f00',
+    );
   }
 
   return {

@@ -92,7 +92,8 @@ export function readFrame(n, { copter, tip }, scale, fps) {
   const spun = framePair(tipped, n, kMaxSpinGap_frames);
   if (spun) {
     const [a, b] = spun;
-    out.omega_rad_s = turn_rad(centreAt(copter, a), tip.get(a), centreAt(copter, b), tip.get(b)) / ((b - a) / fps);
+    out.omega_rad_s =
+      turn_rad(centreAt(copter, a), tip.get(a), centreAt(copter, b), tip.get(b)) / ((b - a) / fps);
     out.spinPair = spun;
   }
   return out;

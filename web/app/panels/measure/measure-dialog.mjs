@@ -10,12 +10,22 @@ import { createVideoFrames } from './video-frames.mjs';
 
 const kTools = ['low', 'high', 'copter', 'tip'];
 const kColumns = [
-  ['t_s', 3], ['height_m', 3], ['velocity_m_s', 2], ['omega_rad_s', 1],
+  ['t_s', 3],
+  ['height_m', 3],
+  ['velocity_m_s', 2],
+  ['omega_rad_s', 1],
 ];
 const kSteps = { ArrowLeft: -1, ArrowRight: 1, PageUp: -10, PageDown: 10 };
 
 function numberField(id, labelKey, value, { min, max, step }) {
-  const input = el('input', { type: 'number', id, value: String(value), min: String(min), max: String(max), step: String(step) });
+  const input = el('input', {
+    type: 'number',
+    id,
+    value: String(value),
+    min: String(min),
+    max: String(max),
+    step: String(step),
+  });
   const label = el('label', { className: 'measure-field' });
   label.append(translated(el('span'), { text: labelKey }));
   return { input, label };
@@ -32,72 +42,139 @@ export function createMeasureDialog({ design, onSave, messages }) {
   const picture = createMarkingCanvas(canvas, video);
   // the video stays in the page (nearly invisible) so the browser presents its frames
   const state = {
-    frame: 0, shown: -1, count: 0, fileFps: 30, filmedFps: 30, tool: 'low', loaded: false,
-    scale: { low: null, high: null }, copter: new Map(), tip: new Map(), rows: [],
+    frame: 0,
+    shown: -1,
+    count: 0,
+    fileFps: 30,
+    filmedFps: 30,
+    tool: 'low',
+    loaded: false,
+    scale: { low: null, high: null },
+    copter: new Map(),
+    tip: new Map(),
+    rows: [],
   };
 
   // --- the controls -------------------------------------------------------------------------
   const fileInput = el('input', { type: 'file', id: 'measure-file', accept: 'video/*', hidden: true });
-  const openButton = translated(el('button', { type: 'button', id: 'measure-open' }), { text: 'measure.video.open' });
-  const fileName = translated(el('span', { className: 'muted', id: 'measure-file-name' }), { text: 'measure.video.none' });
-  const fileFps = numberField('measure-file-fps', 'measure.video.fileFps', 30, { min: 1, max: 1000, step: 'any' });
-  const filmedFps = numberField('measure-filmed-fps', 'measure.video.filmedFps', 30, { min: 1, max: 10000, step: 'any' });
+  const openButton = translated(el('button', { type: 'button', id: 'measure-open' }), {
+    text: 'measure.video.open',
+  });
+  const fileName = translated(el('span', { className: 'muted', id: 'measure-file-name' }), {
+    text: 'measure.video.none',
+  });
+  const fileFps = numberField('measure-file-fps', 'measure.video.fileFps', 30, {
+    min: 1,
+    max: 1000,
+    step: 'any',
+  });
+  const filmedFps = numberField('measure-filmed-fps', 'measure.video.filmedFps', 30, {
+    min: 1,
+    max: 10000,
+    step: 'any',
+  });
   const fpsNote = el('p', { className: 'control-hint', id: 'measure-fps-note' });
-  const kStepButtons = [[-10, '« 10'], [-1, '‹ 1'], [1, '1 ›'], [10, '10 »']];
+  const kStepButtons = [
+    [-10, '« 10'],
+    [-1, '‹ 1'],
+    [1, '1 ›'],
+    [10, '10 »'],
+  ];
   const stepButtons = kStepButtons.map(([by, glyph]) => {
-    const b = el('button', { type: 'button', className: 'measure-step', id: `measure-step${by > 0 ? '+' : ''}${by}` }, glyph);
+    const b = el(
+      'button',
+      { type: 'button', className: 'measure-step', id: `measure-step${by > 0 ? '+' : ''}${by}` },
+      glyph,
+    );
     b.addEventListener('click', () => step(by));
     return b;
   });
   const frameLabel = el('span', { id: 'measure-frame', className: 'measure-frame' });
   frameLabel.setAttribute('aria-live', 'polite');
   const toolButtons = kTools.map((tool) => {
-    const b = translated(el('button', { type: 'button', className: `measure-tool measure-tool-${tool}`, id: `measure-tool-${tool}` }),
-      { text: `measure.tool.${tool}` });
+    const b = translated(
+      el('button', {
+        type: 'button',
+        className: `measure-tool measure-tool-${tool}`,
+        id: `measure-tool-${tool}`,
+      }),
+      { text: `measure.tool.${tool}` },
+    );
     b.addEventListener('click', () => chooseTool(tool));
     return b;
   });
-  const lowHeight = numberField('measure-low-height', 'measure.scale.lowHeight', 0, { min: 0, max: 100, step: 0.01 });
-  const highHeight = numberField('measure-high-height', 'measure.scale.highHeight', 1, { min: 0, max: 100, step: 0.01 });
+  const lowHeight = numberField('measure-low-height', 'measure.scale.lowHeight', 0, {
+    min: 0,
+    max: 100,
+    step: 0.01,
+  });
+  const highHeight = numberField('measure-high-height', 'measure.scale.highHeight', 1, {
+    min: 0,
+    max: 100,
+    step: 0.01,
+  });
   const toolHint = el('p', { className: 'hint', id: 'measure-tool-hint' });
-  const snapButton = translated(el('button', { type: 'button', id: 'measure-snapshot', className: 'primary' }), { text: 'measure.snapshot.add' });
+  const snapButton = translated(
+    el('button', { type: 'button', id: 'measure-snapshot', className: 'primary' }),
+    { text: 'measure.snapshot.add' },
+  );
   const readout = el('p', { id: 'measure-readout', className: 'measure-readout' });
   readout.setAttribute('aria-live', 'polite');
   const table = el('table', { id: 'measure-snapshots', className: 'measure-table' });
-  table.append(translated(el('caption', {}), { text: 'measure.snapshot.caption' }),
-    el('thead', {}), el('tbody', {}));
+  table.append(
+    translated(el('caption', {}), { text: 'measure.snapshot.caption' }),
+    el('thead', {}),
+    el('tbody', {}),
+  );
   table.tHead.append(el('tr'));
-  table.tHead.rows[0].append(...['frame', ...kColumns.map(([k]) => k), 'remove'].map((k) =>
-    translated(el('th', { scope: 'col' }), { text: `measure.column.${k}` })));
+  table.tHead.rows[0].append(
+    ...['frame', ...kColumns.map(([k]) => k), 'remove'].map((k) =>
+      translated(el('th', { scope: 'col' }), { text: `measure.column.${k}` }),
+    ),
+  );
   const nameInput = el('input', { type: 'text', id: 'measure-flight-name', maxLength: 80 });
   const designNote = el('p', { className: 'muted', id: 'measure-design-note' });
-  const saveButton = translated(el('button', { type: 'button', id: 'measure-save', className: 'primary' }), { text: 'measure.save' });
-  const closeButton = translated(el('button', { type: 'button', id: 'measure-close' }), { text: 'measure.close' });
+  const saveButton = translated(el('button', { type: 'button', id: 'measure-save', className: 'primary' }), {
+    text: 'measure.save',
+  });
+  const closeButton = translated(el('button', { type: 'button', id: 'measure-close' }), {
+    text: 'measure.close',
+  });
 
   const dialog = el('dialog', { id: 'measure-dialog', className: 'measure-dialog' });
   dialog.setAttribute('aria-labelledby', 'measure-dialog-title');
-  const labelled = ({ label, input }) => { label.append(input); return label; };
-  dialog.append(
-    el('div', { className: 'measure-head' }, ''),
-    el('div', { className: 'measure-body' }),
+  const labelled = ({ label, input }) => {
+    label.append(input);
+    return label;
+  };
+  dialog.append(el('div', { className: 'measure-head' }, ''), el('div', { className: 'measure-body' }));
+  dialog.firstChild.append(
+    translated(el('h2', { id: 'measure-dialog-title' }), { text: 'measure.dialog.title' }),
+    closeButton,
   );
-  dialog.firstChild.append(translated(el('h2', { id: 'measure-dialog-title' }), { text: 'measure.dialog.title' }), closeButton);
   const body = dialog.lastChild;
   const left = el('div', { className: 'measure-picture' });
   const right = el('div', { className: 'measure-side' });
   body.append(left, right);
   left.append(
-    el('div', { className: 'button-row' }), canvas, video,
+    el('div', { className: 'button-row' }),
+    canvas,
+    video,
     el('div', { className: 'button-row measure-steps' }),
   );
   left.firstChild.append(openButton, fileInput, fileName);
   left.lastChild.append(stepButtons[0], stepButtons[1], frameLabel, stepButtons[2], stepButtons[3]);
   right.append(
-    el('div', { className: 'measure-rates' }), fpsNote,
-    el('div', { className: 'measure-tools', role: 'group' }), toolHint,
     el('div', { className: 'measure-rates' }),
-    el('div', { className: 'button-row' }), readout, table,
-    el('label', { className: 'text-field' }), designNote,
+    fpsNote,
+    el('div', { className: 'measure-tools', role: 'group' }),
+    toolHint,
+    el('div', { className: 'measure-rates' }),
+    el('div', { className: 'button-row' }),
+    readout,
+    table,
+    el('label', { className: 'text-field' }),
+    designNote,
     el('div', { className: 'button-row' }),
   );
   const [rates, , tools, , heights, snapRow, , , nameRow, , saveRow] = right.children;
@@ -117,15 +194,31 @@ export function createMeasureDialog({ design, onSave, messages }) {
 
   function redraw() {
     const read = readFrame(state.frame, marks(), state.scale, fps());
-    picture.draw({ frame: state.frame, fps: fps(), scale: state.scale, copter: state.copter, tip: state.tip, read });
+    picture.draw({
+      frame: state.frame,
+      fps: fps(),
+      scale: state.scale,
+      copter: state.copter,
+      tip: state.tip,
+      read,
+    });
     frameLabel.textContent = state.loaded
-      ? t('measure.step.frame', { frame: state.frame, count: state.count, time: (state.frame / fps()).toFixed(4) })
+      ? t('measure.step.frame', {
+          frame: state.frame,
+          count: state.count,
+          time: (state.frame / fps()).toFixed(4),
+        })
       : t('measure.video.none');
     const problem = scaleProblem(state.scale);
-    readout.textContent = problem ? t(problem) : t('measure.readout', {
-      height: fmt(read.height_m, 3), velocity: fmt(read.velocity_m_s, 2), spin: fmt(read.omega_rad_s, 1),
-    });
-    for (const b of toolButtons) b.setAttribute('aria-pressed', String(b.id === `measure-tool-${state.tool}`));
+    readout.textContent = problem
+      ? t(problem)
+      : t('measure.readout', {
+          height: fmt(read.height_m, 3),
+          velocity: fmt(read.velocity_m_s, 2),
+          spin: fmt(read.omega_rad_s, 1),
+        });
+    for (const b of toolButtons)
+      b.setAttribute('aria-pressed', String(b.id === `measure-tool-${state.tool}`));
     toolHint.textContent = t(`measure.tool.${state.tool}.hint`);
     for (const b of [...stepButtons, snapButton]) b.disabled = !state.loaded;
     designNote.textContent = t('measure.designNote', { name: design().name ?? '' });
@@ -134,34 +227,44 @@ export function createMeasureDialog({ design, onSave, messages }) {
 
   function showRows() {
     const values = snapshotValues(state.rows, marks(), state.scale, fps());
-    table.tBodies[0].replaceChildren(...values.map((v) => {
-      const row = state.rows.find((r) => r.frame === v.frame);
-      const tr = el('tr');
-      const go = el('button', { type: 'button', className: 'link-button' }, String(v.frame));
-      go.addEventListener('click', () => showFrame(v.frame));
-      tr.append(el('td'));
-      tr.firstChild.append(go);
-      for (const [key, digits] of kColumns) {
-        const input = el('input', { type: 'number', step: 'any', className: 'measure-cell', value: fmt(v[key], digits) });
-        input.dataset.key = key;
-        input.setAttribute('aria-label', t(`measure.column.${key}`));
-        input.addEventListener('change', () => {
-          const typed = input.value.trim() === '' ? null : Number(input.value);
-          if (typed === null) delete row.edits[key];
-          else if (Number.isFinite(typed)) row.edits[key] = typed;
+    table.tBodies[0].replaceChildren(
+      ...values.map((v) => {
+        const row = state.rows.find((r) => r.frame === v.frame);
+        const tr = el('tr');
+        const go = el('button', { type: 'button', className: 'link-button' }, String(v.frame));
+        go.addEventListener('click', () => showFrame(v.frame));
+        tr.append(el('td'));
+        tr.firstChild.append(go);
+        for (const [key, digits] of kColumns) {
+          const input = el('input', {
+            type: 'number',
+            step: 'any',
+            className: 'measure-cell',
+            value: fmt(v[key], digits),
+          });
+          input.dataset.key = key;
+          input.setAttribute('aria-label', t(`measure.column.${key}`));
+          input.addEventListener('change', () => {
+            const typed = input.value.trim() === '' ? null : Number(input.value);
+            if (typed === null) delete row.edits[key];
+            else if (Number.isFinite(typed)) row.edits[key] = typed;
+            redraw();
+          });
+          const td = el('td');
+          td.append(input);
+          tr.append(td);
+        }
+        const remove = el('button', { type: 'button', className: 'link-button' }, '✕');
+        remove.setAttribute('aria-label', t('measure.snapshot.remove', { frame: v.frame }));
+        remove.addEventListener('click', () => {
+          state.rows = state.rows.filter((r) => r !== row);
           redraw();
         });
-        const td = el('td');
-        td.append(input);
-        tr.append(td);
-      }
-      const remove = el('button', { type: 'button', className: 'link-button' }, '✕');
-      remove.setAttribute('aria-label', t('measure.snapshot.remove', { frame: v.frame }));
-      remove.addEventListener('click', () => { state.rows = state.rows.filter((r) => r !== row); redraw(); });
-      tr.append(el('td'));
-      tr.lastChild.append(remove);
-      return tr;
-    }));
+        tr.append(el('td'));
+        tr.lastChild.append(remove);
+        return tr;
+      }),
+    );
   }
 
   // --- actions ----------------------------------------------------------------------------------
@@ -197,7 +300,10 @@ export function createMeasureDialog({ design, onSave, messages }) {
   }
 
   function readHeights() {
-    for (const [key, field] of [['low', lowHeight], ['high', highHeight]]) {
+    for (const [key, field] of [
+      ['low', lowHeight],
+      ['high', highHeight],
+    ]) {
       if (state.scale[key]) state.scale[key].height_m = Number(field.input.value);
     }
     redraw();
@@ -225,17 +331,25 @@ export function createMeasureDialog({ design, onSave, messages }) {
   }
 
   async function openFile(file) {
-    delete fileName.dataset.i18n;  // a file name is not translated
+    delete fileName.dataset.i18n; // a file name is not translated
     fileName.textContent = file.name;
     try {
       const info = await frames.open(file);
       state.loaded = true;
-      Object.assign(state, { frame: 0, copter: new Map(), tip: new Map(), rows: [], scale: { low: null, high: null } });
+      Object.assign(state, {
+        frame: 0,
+        copter: new Map(),
+        tip: new Map(),
+        rows: [],
+        scale: { low: null, high: null },
+      });
       if (info.fps) {
         fileFps.input.value = String(Math.round(info.fps * 100) / 100);
         filmedFps.input.value = fileFps.input.value;
       }
-      fpsNote.textContent = info.fps ? t('measure.video.fpsRead', { fps: info.fps.toFixed(1) }) : t('measure.video.fpsUnknown');
+      fpsNote.textContent = info.fps
+        ? t('measure.video.fpsRead', { fps: info.fps.toFixed(1) })
+        : t('measure.video.fpsUnknown');
       nameInput.value = file.name.replace(/\.[^.]+$/, '');
       state.tool = 'low';
       readRates();
@@ -252,8 +366,14 @@ export function createMeasureDialog({ design, onSave, messages }) {
     const missing = values.find((v) => !Number.isFinite(v.height_m));
     if (missing) return messages.problem(t('measure.save.noHeight', { frame: missing.frame }));
     const times = values.map((v) => v.t_s);
-    if (times.some((time, i) => i > 0 && !(time > times[i - 1]))) return messages.problem(t('measure.save.times'));
-    const snapshots = values.map(({ t_s, height_m, velocity_m_s, omega_rad_s }) => ({ t_s, height_m, velocity_m_s, omega_rad_s }));
+    if (times.some((time, i) => i > 0 && !(time > times[i - 1])))
+      return messages.problem(t('measure.save.times'));
+    const snapshots = values.map(({ t_s, height_m, velocity_m_s, omega_rad_s }) => ({
+      t_s,
+      height_m,
+      velocity_m_s,
+      omega_rad_s,
+    }));
     onSave({ name: nameInput.value.trim() || t('measure.flightName.default'), design: design(), snapshots });
     return true;
   }
@@ -275,14 +395,23 @@ export function createMeasureDialog({ design, onSave, messages }) {
   snapButton.addEventListener('click', addSnapshot);
   saveButton.addEventListener('click', save);
   closeButton.addEventListener('click', () => dialog.close());
-  new ResizeObserver(() => { if (dialog.open) redraw(); }).observe(canvas);
+  new ResizeObserver(() => {
+    if (dialog.open) redraw();
+  }).observe(canvas);
   // the step buttons' names have plural forms, which translated() does not know
-  const nameSteps = () => stepButtons.forEach((b, i) => {
-    const [by] = kStepButtons[i];
-    b.setAttribute('aria-label', tCount(by > 0 ? 'measure.step.forward' : 'measure.step.back', Math.abs(by)));
-  });
+  const nameSteps = () =>
+    stepButtons.forEach((b, i) => {
+      const [by] = kStepButtons[i];
+      b.setAttribute(
+        'aria-label',
+        tCount(by > 0 ? 'measure.step.forward' : 'measure.step.back', Math.abs(by)),
+      );
+    });
   nameSteps();
-  onLanguageChange(() => { nameSteps(); if (dialog.open) redraw(); });
+  onLanguageChange(() => {
+    nameSteps();
+    if (dialog.open) redraw();
+  });
 
   return {
     open() {

@@ -26,7 +26,9 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
   const store = loadMeasureStore();
   const predictions = createPredictions(bamboo);
   const stopwatch = createStopwatch();
-  const keep = () => { if (!saveMeasureStore(store)) messages.problem(t('measure.store.failed')); };
+  const keep = () => {
+    if (!saveMeasureStore(store)) messages.problem(t('measure.store.failed'));
+  };
 
   const dialog = createMeasureDialog({
     design: () => history.committed,
@@ -43,27 +45,48 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
   // --- the panel ------------------------------------------------------------------------------
   const section = el('section', { className: 'panel-group measure-panel', id: 'measure-panel' });
   section.setAttribute('aria-labelledby', 'measure-title');
-  const openVideo = translated(el('button', { type: 'button', id: 'measure-video' }), { text: 'measure.video.button' });
-  const launch = el('input', { type: 'number', id: 'measure-launch-height', min: '0', max: String(kMaxLaunch_m),
-    step: '0.1', value: String(kDefaultLaunch_m) });
+  const openVideo = translated(el('button', { type: 'button', id: 'measure-video' }), {
+    text: 'measure.video.button',
+  });
+  const launch = el('input', {
+    type: 'number',
+    id: 'measure-launch-height',
+    min: '0',
+    max: String(kMaxLaunch_m),
+    step: '0.1',
+    value: String(kDefaultLaunch_m),
+  });
   const tapButton = el('button', { type: 'button', id: 'measure-tap', className: 'primary measure-tap' });
   const last = el('p', { id: 'measure-last', className: 'measure-last' });
   last.setAttribute('aria-live', 'polite');
   const log = el('table', { id: 'measure-log', className: 'calibrate-table measure-log' });
   log.append(translated(el('caption', {}), { text: 'measure.log.caption' }), el('thead'), el('tbody'));
   log.tHead.append(el('tr'));
-  log.tHead.rows[0].append(...['design', 'measured', 'peak', 'predicted', 'remove'].map((k) =>
-    translated(el('th', { scope: 'col' }), { text: `measure.log.${k}` })));
+  log.tHead.rows[0].append(
+    ...['design', 'measured', 'peak', 'predicted', 'remove'].map((k) =>
+      translated(el('th', { scope: 'col' }), { text: `measure.log.${k}` }),
+    ),
+  );
   const chartCanvas = el('canvas', { id: 'measure-chart', className: 'measure-chart' });
   chartCanvas.setAttribute('role', 'img');
   translated(chartCanvas, { 'aria-label': 'measure.chart.label' });
-  const exportLog = translated(el('button', { type: 'button', id: 'measure-export-log' }), { text: 'measure.log.export' });
+  const exportLog = translated(el('button', { type: 'button', id: 'measure-export-log' }), {
+    text: 'measure.log.export',
+  });
   const measured = el('p', { id: 'measure-measured', className: 'muted' });
   const withExample = el('input', { type: 'checkbox', id: 'measure-with-example' });
-  const toCalibrateButton = translated(el('button', { type: 'button', id: 'measure-to-calibrate' }), { text: 'measure.calibrate.button' });
-  const exportFlights = translated(el('button', { type: 'button', id: 'measure-export-flights' }), { text: 'measure.flights.export' });
+  const toCalibrateButton = translated(el('button', { type: 'button', id: 'measure-to-calibrate' }), {
+    text: 'measure.calibrate.button',
+  });
+  const exportFlights = translated(el('button', { type: 'button', id: 'measure-export-flights' }), {
+    text: 'measure.flights.export',
+  });
 
-  const row = (...children) => { const div = el('div', { className: 'button-row' }); div.append(...children); return div; };
+  const row = (...children) => {
+    const div = el('div', { className: 'button-row' });
+    div.append(...children);
+    return div;
+  };
   const launchLabel = el('label', { className: 'measure-field' });
   launchLabel.append(translated(el('span'), { text: 'measure.log.launchHeight' }), launch);
   const exampleLabel = el('label', { className: 'measure-field' });
@@ -73,9 +96,15 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
     translated(el('p', { className: 'muted' }), { text: 'measure.intro' }),
     row(openVideo),
     translated(el('h3', {}), { text: 'measure.log.title' }),
-    row(launchLabel, tapButton), last, log, chartCanvas, row(exportLog),
+    row(launchLabel, tapButton),
+    last,
+    log,
+    chartCanvas,
+    row(exportLog),
     translated(el('h3', {}), { text: 'measure.flights.title' }),
-    measured, exampleLabel, row(toCalibrateButton, exportFlights),
+    measured,
+    exampleLabel,
+    row(toCalibrateButton, exportFlights),
   );
   before.before(section);
   const chart = createLogChart(chartCanvas);
@@ -87,38 +116,61 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
     tapButton.textContent = t(stopwatch.running ? 'measure.tap.landed' : 'measure.tap.release');
     tapButton.setAttribute('aria-pressed', String(stopwatch.running));
     const points = [];
-    log.tBodies[0].replaceChildren(...store.log.map((entry) => {
-      const p = predictions.predict(entry);
-      points.push({ measured_s: entry.time_aloft_s, standard_s: p.standard.time_aloft_s, learned_s: p.learned?.time_aloft_s ?? null });
-      const peak = el('input', { type: 'number', min: '0', max: String(kMaxLaunch_m), step: '0.1', className: 'measure-cell',
-        value: entry.peak_height_m === null ? '' : String(entry.peak_height_m) });
-      peak.setAttribute('aria-label', t('measure.log.peakOf', { name: entry.design.name ?? '' }));
-      peak.addEventListener('change', () => {
-        const v = peak.value.trim() === '' ? null : Number(peak.value);
-        if (v !== null && !(v >= 0 && v <= kMaxLaunch_m)) return messages.problem(t('measure.log.badPeak', { max: kMaxLaunch_m }));
-        entry.peak_height_m = v;
-        keep();
-        return true;
-      });
-      const predicted = [seconds(p.standard.time_aloft_s) + ' s'];
-      if (p.learned) predicted.push(t('measure.log.learned', { time: seconds(p.learned.time_aloft_s) }));
-      const peakPredicted = t('measure.log.peakPredicted', { height: (p.standard.peak_height_m ?? NaN).toFixed(2) });
-      const remove = el('button', { type: 'button', className: 'link-button' }, '✕');
-      remove.setAttribute('aria-label', t('measure.log.removeOf', { name: entry.design.name ?? '' }));
-      remove.addEventListener('click', () => {
-        store.log = store.log.filter((e) => e !== entry);
-        keep();
-        showLog();
-      });
-      const tr = el('tr');
-      const cells = [el('th', { scope: 'row' }, entry.design.name ?? ''), el('td', {}, `${seconds(entry.time_aloft_s)} s`),
-        el('td'), el('td'), el('td')];
-      cells[2].append(peak);
-      cells[3].append(...predicted.map((text) => el('span', {}, text)), el('span', { className: 'control-hint' }, peakPredicted));
-      cells[4].append(remove);
-      tr.append(...cells);
-      return tr;
-    }));
+    log.tBodies[0].replaceChildren(
+      ...store.log.map((entry) => {
+        const p = predictions.predict(entry);
+        points.push({
+          measured_s: entry.time_aloft_s,
+          standard_s: p.standard.time_aloft_s,
+          learned_s: p.learned?.time_aloft_s ?? null,
+        });
+        const peak = el('input', {
+          type: 'number',
+          min: '0',
+          max: String(kMaxLaunch_m),
+          step: '0.1',
+          className: 'measure-cell',
+          value: entry.peak_height_m === null ? '' : String(entry.peak_height_m),
+        });
+        peak.setAttribute('aria-label', t('measure.log.peakOf', { name: entry.design.name ?? '' }));
+        peak.addEventListener('change', () => {
+          const v = peak.value.trim() === '' ? null : Number(peak.value);
+          if (v !== null && !(v >= 0 && v <= kMaxLaunch_m))
+            return messages.problem(t('measure.log.badPeak', { max: kMaxLaunch_m }));
+          entry.peak_height_m = v;
+          keep();
+          return true;
+        });
+        const predicted = [seconds(p.standard.time_aloft_s) + ' s'];
+        if (p.learned) predicted.push(t('measure.log.learned', { time: seconds(p.learned.time_aloft_s) }));
+        const peakPredicted = t('measure.log.peakPredicted', {
+          height: (p.standard.peak_height_m ?? NaN).toFixed(2),
+        });
+        const remove = el('button', { type: 'button', className: 'link-button' }, '✕');
+        remove.setAttribute('aria-label', t('measure.log.removeOf', { name: entry.design.name ?? '' }));
+        remove.addEventListener('click', () => {
+          store.log = store.log.filter((e) => e !== entry);
+          keep();
+          showLog();
+        });
+        const tr = el('tr');
+        const cells = [
+          el('th', { scope: 'row' }, entry.design.name ?? ''),
+          el('td', {}, `${seconds(entry.time_aloft_s)} s`),
+          el('td'),
+          el('td'),
+          el('td'),
+        ];
+        cells[2].append(peak);
+        cells[3].append(
+          ...predicted.map((text) => el('span', {}, text)),
+          el('span', { className: 'control-hint' }, peakPredicted),
+        );
+        cells[4].append(remove);
+        tr.append(...cells);
+        return tr;
+      }),
+    );
     log.hidden = store.log.length === 0;
     chartCanvas.hidden = store.log.length === 0;
     chart.draw(points);
@@ -130,8 +182,14 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
     if (aloft_s !== null) {
       const height = Number(launch.value);
       const launch_height_m = height >= 0 && height <= kMaxLaunch_m ? height : kDefaultLaunch_m;
-      store.log.push({ id: newEntryId(), design: history.committed, time_aloft_s: aloft_s, peak_height_m: null,
-        launch_height_m, at: new Date().toISOString() });
+      store.log.push({
+        id: newEntryId(),
+        design: history.committed,
+        time_aloft_s: aloft_s,
+        peak_height_m: null,
+        launch_height_m,
+        at: new Date().toISOString(),
+      });
       keep();
       last.textContent = t('measure.tap.logged', { time: seconds(aloft_s) });
     } else {
@@ -143,11 +201,21 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
   function downloadLog() {
     const flights = store.log.map((entry) => {
       const p = predictions.predict(entry);
-      return { design_name: entry.design.name ?? '', time_aloft_s: entry.time_aloft_s, peak_height_m: entry.peak_height_m,
-        launch_height_m: entry.launch_height_m, at: entry.at, predicted_time_aloft_s: p.standard.time_aloft_s ?? null,
-        predicted_peak_height_m: p.standard.peak_height_m ?? null, design: entry.design };
+      return {
+        design_name: entry.design.name ?? '',
+        time_aloft_s: entry.time_aloft_s,
+        peak_height_m: entry.peak_height_m,
+        launch_height_m: entry.launch_height_m,
+        at: entry.at,
+        predicted_time_aloft_s: p.standard.time_aloft_s ?? null,
+        predicted_peak_height_m: p.standard.peak_height_m ?? null,
+        design: entry.design,
+      };
     });
-    download('flight-log.json', JSON.stringify({ format: 'bamboo-copter-flight-log', version: 1, flights }, null, 2) + '\n');
+    download(
+      'flight-log.json',
+      JSON.stringify({ format: 'bamboo-copter-flight-log', version: 1, flights }, null, 2) + '\n',
+    );
     messages.note(t('measure.downloaded', { file: 'flight-log.json' }));
   }
 
@@ -190,7 +258,10 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
   });
   showLog();
   showMeasured();
-  onLanguageChange(() => { showLog(); showMeasured(); });
+  onLanguageChange(() => {
+    showLog();
+    showMeasured();
+  });
 
   return {
     dialog,

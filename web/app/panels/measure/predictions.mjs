@@ -8,7 +8,7 @@ export function createPredictions(bamboo) {
   const Session = bamboo.constructor;
   const standard = new Session(bamboo.module);
   let learned = null;
-  const cache = new Map();  // entry id + model -> prediction
+  const cache = new Map(); // entry id + model -> prediction
 
   function fly(session, kind, entry) {
     const key = `${kind}|${entry.id}|${entry.launch_height_m}`;
@@ -25,7 +25,10 @@ export function createPredictions(bamboo) {
 
   return {
     predict(entry) {
-      return { standard: fly(standard, 'standard', entry), learned: learned && fly(learned, 'learned', entry) };
+      return {
+        standard: fly(standard, 'standard', entry),
+        learned: learned && fly(learned, 'learned', entry),
+      };
     },
     /// Uses a learned *.aero.json text for the "learned" predictions (null: none).
     setLearned(aero) {

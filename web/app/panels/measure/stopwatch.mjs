@@ -15,7 +15,11 @@ export function createStopwatch(now = () => performance.now()) {
       released_ms = null;
       return aloft_s;
     },
-    get running() { return released_ms !== null; },
-    reset() { released_ms = null; },
+    get running() {
+      return released_ms !== null;
+    },
+    reset() {
+      released_ms = null;
+    },
   };
 }

@@ -3,10 +3,10 @@
 // early or late is still the one shown. The file's frame rate is read while the video plays
 // for a moment (requestVideoFrameCallback's mediaTime and presentedFrames), where the browser
 // has it; otherwise the user enters it.
-const kProbeFrames = 12;     // frames watched to read the frame rate
-const kProbe_ms = 2500;      // and at most this long
-const kSeek_ms = 5000;       // a seek that takes longer has failed
-const kPresent_ms = 1000;    // how long a seeked frame may take to reach the screen
+const kProbeFrames = 12; // frames watched to read the frame rate
+const kProbe_ms = 2500; // and at most this long
+const kSeek_ms = 5000; // a seek that takes longer has failed
+const kPresent_ms = 1000; // how long a seeked frame may take to reach the screen
 
 /// The video element `video` for stepping: { open(file), show(n), frameCount(fps), ... }.
 export function createVideoFrames(video) {
@@ -22,15 +22,30 @@ export function createVideoFrames(video) {
       const timer = setTimeout(() => reject(new Error('the video did not show that frame')), kSeek_ms);
       let presented = !video.requestVideoFrameCallback;
       let seeked = false;
-      const finish = () => { if (presented && seeked) { clearTimeout(timer); resolve(); } };
+      const finish = () => {
+        if (presented && seeked) {
+          clearTimeout(timer);
+          resolve();
+        }
+      };
       if (!presented) {
-        video.requestVideoFrameCallback(() => { presented = true; finish(); });
+        video.requestVideoFrameCallback(() => {
+          presented = true;
+          finish();
+        });
       }
-      video.addEventListener('seeked', () => {
-        seeked = true;
-        setTimeout(() => { presented = true; finish(); }, kPresent_ms);
-        finish();
-      }, { once: true });
+      video.addEventListener(
+        'seeked',
+        () => {
+          seeked = true;
+          setTimeout(() => {
+            presented = true;
+            finish();
+          }, kPresent_ms);
+          finish();
+        },
+        { once: true },
+      );
       video.currentTime = time_s;
     });
   }
@@ -43,10 +58,16 @@ export function createVideoFrames(video) {
       const timer = setTimeout(resolve, kProbe_ms);
       const watch = (now, meta) => {
         times.push({ media_s: meta.mediaTime, frames: meta.presentedFrames });
-        if (times.length >= kProbeFrames) { clearTimeout(timer); resolve(); } else video.requestVideoFrameCallback(watch);
+        if (times.length >= kProbeFrames) {
+          clearTimeout(timer);
+          resolve();
+        } else video.requestVideoFrameCallback(watch);
       };
       video.requestVideoFrameCallback(watch);
-      video.play().catch(() => { clearTimeout(timer); resolve(); });
+      video.play().catch(() => {
+        clearTimeout(timer);
+        resolve();
+      });
     });
     video.pause();
     const steps = [];
@@ -75,7 +96,9 @@ export function createVideoFrames(video) {
       video.src = url;
       await new Promise((resolve, reject) => {
         video.addEventListener('loadeddata', resolve, { once: true });
-        video.addEventListener('error', () => reject(new Error('this browser cannot play that video')), { once: true });
+        video.addEventListener('error', () => reject(new Error('this browser cannot play that video')), {
+          once: true,
+        });
       });
       await learnDuration();
       await seekTo(0);
