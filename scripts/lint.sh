@@ -2,11 +2,16 @@
 # Checks the style of the tree without changing it: clang-format (the repo's .clang-format)
 # on the C++ of core/, wasm-bindings/ and tests/, then ESLint (eslint.config.mjs) and
 # Prettier (.prettierrc.json) on the JavaScript. Prints each file that differs and exits 1
-# if any does, 0 when all are clean. Usage: scripts/lint.sh [cpp|js]... (default: both).
-# Not part of `npm test` yet; formatting the tree is a separate, single commit.
+# if any does, 0 when all are clean. Usage: scripts/lint.sh [--fix] [cpp|js]... (default: both).
+# `npm test` runs it first; `npm run format` (--fix) rewrites the files to the style instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+fix=0
+if [ "${1:-}" = "--fix" ]; then
+  fix=1
+  shift
+fi
 parts=("$@")
 [ ${#parts[@]} -gt 0 ] || parts=(cpp js)
 failed=0
@@ -16,6 +21,9 @@ check_cpp() {
   local files bad=0
   mapfile -t files < <(git ls-files 'core/*.cpp' 'core/*.h' 'wasm-bindings/*.cpp' \
     'wasm-bindings/*.h' 'tests/*.cpp' 'tests/*.h')
+  if [ "$fix" -eq 1 ]; then
+    clang-format --style=file -i "${files[@]}"
+  fi
   for f in "${files[@]}"; do
     if ! clang-format --style=file --dry-run --Werror "$f" >/dev/null 2>&1; then
       echo "clang-format: $f"
@@ -29,6 +37,10 @@ check_cpp() {
 check_js() {
   scripts/setup.sh node
   local status=0
+  if [ "$fix" -eq 1 ]; then
+    npx --no-install prettier --write --log-level warn .
+    npx --no-install eslint --fix . || true  # what it cannot fix is reported below
+  fi
   echo "== JavaScript: ESLint"
   npx --no-install eslint --max-warnings 0 . || status=1
   echo "== JavaScript: Prettier (npx prettier --write . fixes them)"

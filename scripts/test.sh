@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Runs every test: GoogleTest on the native core, a short fuzz run, the wasm tests, the class
+# Runs every test: the style check, GoogleTest on the native core, a short fuzz run, the wasm tests, the class
 # server tests and the browser tests. Each part that exists in the tree is run; any failure fails the whole.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scripts/setup.sh native wasm browser node
+scripts/setup.sh native wasm browser node lint
+echo "== style (clang-format, ESLint, Prettier; scripts/lint.sh)"
+scripts/lint.sh
 scripts/build-native.sh
 echo "== native core (GoogleTest)"
 ctest --preset native -j "$(nproc)"
