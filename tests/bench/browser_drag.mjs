@@ -33,6 +33,7 @@ const kSimRounds = 5;
 const kSimWarmup = 30; // Liftoff first; V8 tiers hot functions up to TurboFan meanwhile
 const kSimRepeats = 31;
 const kThrottleRates = [1, 4];
+const kCommitRounds = 5;
 const kBigTimeout_ms = 180000; // the big design's full flight takes seconds, more at 4x
 
 // pins every process below this one (Chromium's and its threads) to `cpus`: core 0 as the
@@ -112,6 +113,23 @@ async function dragRun(page, moves) {
   };
 }
 
+// the app keeps an edit once the core has read and checked the edited design, on the main
+// thread (web/app/state/design-check.mjs); median ms of a few edits of the page's design
+async function commitCheckRun(page) {
+  return await page.evaluate((rounds) => {
+    const { bamboo, design } = window.__bambooApp;
+    const ms = [];
+    for (let k = 1; k <= rounds; k++) {
+      const edited = structuredClone(design);
+      edited.wings[0].mounting_angle_deg += 0.1 * k;
+      const t0 = performance.now();
+      bamboo.parseDesign(edited);
+      ms.push(performance.now() - t0);
+    }
+    return ms.sort((a, b) => a - b)[Math.floor(ms.length / 2)];
+  }, kCommitRounds);
+}
+
 const fmt = (x, digits = 2) => (Number.isFinite(x) ? x.toFixed(digits) : 'n/a');
 
 // --wasm DIR: every page of this run gets DIR's module in place of web/wasm's
@@ -179,9 +197,11 @@ try {
   // of every outline, timed on its own below)
   await page.evaluate((design) => window.__bambooApp.history.commit(design), bigDesign());
   await page.waitForFunction(() => window.__bambooApp.live.settled(), null, { timeout: kBigTimeout_ms });
+  const commits = [];
   for (const rate of kThrottleRates) {
     await cdp.send('Emulation.setCPUThrottlingRate', { rate });
     drags.push({ rate, design: '16 x 1000', ...(await dragRun(page, kBigMoves)) });
+    commits.push({ rate, ms: await commitCheckRun(page) });
     console.error(`16 x 1000 at ${rate}x done`);
   }
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
@@ -252,6 +272,14 @@ try {
         '',
       ],
     );
+  }
+  for (const c of commits) {
+    rows.push([
+      `keep an edit of the 16 x 1000 design, ${c.rate}x CPU`,
+      `${fmt(c.ms)} ms`,
+      `the core's check of the edited design, main thread, median of ${kCommitRounds} edits`,
+      '< 50 ms',
+    ]);
   }
   rows.push([
     'open the 16 x 1000 design, 1x CPU',

@@ -8,6 +8,7 @@
 
 #include "bamboo/design.h"
 #include "bamboo/error.h"
+#include "model/polygon_crossing.h"
 
 namespace bamboo {
 namespace {
@@ -24,67 +25,14 @@ void check_positive(const std::string& path, double value) {
   if (value <= 0.0) throw InputError(path + ": must be positive, got " + format_number(value));
 }
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-// sign of the turn a -> b -> c: > 0 left, < 0 right, 0 collinear
-double orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  return cross(b - a, c - a);
-}
-
-// p lies in the bounding box of segment ab (used once p is known to be collinear with it)
-bool within_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
-}
-
-// closed segments ab and cd share at least one point
-bool segments_touch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                    const Eigen::Vector2d& d) {
-  const double d1 = orient(c, d, a), d2 = orient(c, d, b);
-  const double d3 = orient(a, b, c), d4 = orient(a, b, d);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
-    return true;
-  }
-  return (d1 == 0 && within_box(c, d, a)) || (d2 == 0 && within_box(c, d, b)) ||
-         (d3 == 0 && within_box(a, b, c)) || (d4 == 0 && within_box(a, b, d));
-}
-
-// edges prev -> shared and shared -> next fold back onto each other
-bool folds_back(const Eigen::Vector2d& prev, const Eigen::Vector2d& shared,
-                const Eigen::Vector2d& next) {
-  return orient(prev, shared, next) == 0 && (prev - shared).dot(next - shared) > 0;
-}
-
 std::string edge_name(std::size_t i, std::size_t n) {
   return "edge from point " + std::to_string(i) + " to " + std::to_string((i + 1) % n);
 }
 
-// simple polygon: no two edges meet except neighbours at their shared point
 void check_simple(const std::vector<Eigen::Vector2d>& p, const std::string& path) {
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d& a = p[i];
-    const Eigen::Vector2d& b = p[(i + 1) % n];
-    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const Eigen::Vector2d& c = p[j];
-      const Eigen::Vector2d& d = p[(j + 1) % n];
-      bool meet = false;
-      if (j == i + 1) {
-        meet = folds_back(a, b, d);
-      } else if (i == 0 && j == n - 1) {
-        meet = folds_back(c, a, b);
-      } else if (!((c.cwiseMax(d).array() < lo.array()).any() ||
-                   (c.cwiseMin(d).array() > hi.array()).any())) {
-        meet = segments_touch(a, b, c, d);
-      }
-      if (meet) {
-        throw InputError(path + ": self-intersecting: " + edge_name(i, n) + " meets " +
-                         edge_name(j, n));
-      }
-    }
+  if (const auto crossing = first_crossing(p)) {
+    throw InputError(path + ": self-intersecting: " + edge_name(crossing->first, p.size()) +
+                     " meets " + edge_name(crossing->second, p.size()));
   }
 }
 
