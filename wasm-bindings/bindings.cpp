@@ -244,7 +244,10 @@ class Session {
 };
 
 val parse_design(const std::string& text) {
-  return guarded([&] { return val(bamboo::write_design_json(bamboo::read_design_json(text))); });
+  return guarded([&] {
+    return val(
+        bamboo::write_design_json(bamboo::read_design_json(text), bamboo::JsonLayout::compact));
+  });
 }
 
 val mass_properties(const std::string& design_text) {

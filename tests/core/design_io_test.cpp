@@ -119,6 +119,11 @@ TEST(DesignIoTest, EveryExampleReadsAndRoundTripsExactly) {
     const Design second = read_design_json(written);
     expect_same(first, second);
     EXPECT_EQ(write_design_json(second), written);
+    // the compact text (the app's copy) is the same design, on one line
+    const std::string compact = write_design_json(first, JsonLayout::compact);
+    EXPECT_EQ(compact.find('\n'), std::string::npos);
+    EXPECT_LT(compact.size(), written.size());
+    EXPECT_EQ(write_design_json(read_design_json(compact)), written);
   }
 }
 

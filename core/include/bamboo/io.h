@@ -13,8 +13,12 @@ constexpr int kMaxWings = 16;
 
 /// Parses and validates a design; throws InputError whose message names the field.
 Design read_design_json(const std::string& text);
+/// How a design is laid out as text: `pretty` for files people read (one point per line),
+/// `compact` for text only code reads (the app's copy of each edited design).
+enum class JsonLayout { pretty, compact };
+
 /// Writes millimetres and degrees, keeping unknown fields that were read.
-std::string write_design_json(const Design& design);
+std::string write_design_json(const Design& design, JsonLayout layout = JsonLayout::pretty);
 
 /// Parses and validates a coefficient file; throws InputError naming the field.
 AeroModel read_aero_json(const std::string& text);

@@ -61,6 +61,18 @@ double number(const Json& value, const std::string& path, Range range, double (*
   return to_si(x);
 }
 
+// number() for one of an outline's many coordinates: the field's name is built only for a
+// message (a large design has 32 000 coordinates, read again at every edit)
+double outline_coordinate_m(const Json& value, const std::string& outline_path, std::size_t i,
+                            int k) {
+  if (value.is_number()) {
+    const double x = value.get<double>();
+    if (std::isfinite(x) && x >= kOutline_mm.min && x <= kOutline_mm.max) return mm_to_m(x);
+  }
+  return number(value, outline_path + "[" + std::to_string(i) + "][" + std::to_string(k) + "]",
+                kOutline_mm, mm_to_m);
+}
+
 double number_member(const Json& object, const std::string& key, const std::string& path,
                      Range range, double (*to_si)(double)) {
   return number(member(object, key, path), path, range, to_si);
@@ -96,13 +108,12 @@ Wing read_wing(const Json& value, const std::string& path) {
                      std::to_string(kMaxOutlinePoints));
   }
   for (std::size_t i = 0; i < outline.size(); ++i) {
-    const std::string point_path = outline_path + "[" + std::to_string(i) + "]";
     const Json& point = outline[i];
     if (!point.is_array() || point.size() != 2) {
-      throw InputError(point_path + ": expected [x, y]");
+      throw InputError(outline_path + "[" + std::to_string(i) + "]: expected [x, y]");
     }
-    wing.outline_m.emplace_back(number(point[0], point_path + "[0]", kOutline_mm, mm_to_m),
-                                number(point[1], point_path + "[1]", kOutline_mm, mm_to_m));
+    wing.outline_m.emplace_back(outline_coordinate_m(point[0], outline_path, i, 0),
+                                outline_coordinate_m(point[1], outline_path, i, 1));
   }
   wing.mounting_direction_rad =
       number_member(value, "mounting_direction_deg", path + ".mounting_direction_deg",
@@ -118,20 +129,17 @@ Wing read_wing(const Json& value, const std::string& path) {
 
 // ---- writing ----
 
-// The shortest decimal whose conversion to SI gives back `si` exactly, so that
-// read(write(d)) == d and a file that said 85 says 85 again (not 85.00000000000001).
-double shortest_value(double si, double (*to_file)(double), double (*to_si)(double),
-                      const std::string& path) {
-  if (!std::isfinite(si)) throw InputError(path + ": not a finite number");
-  return json_read::shortest_file_value(si, to_file, to_si);
-}
-
-// whole numbers are written without a fraction: 200, not 200.0
-Json file_value(double si, double (*to_file)(double), double (*to_si)(double),
-                const std::string& path) {
-  const double x = shortest_value(si, to_file, to_si, path);
+// a finite value as written; whole numbers without a fraction: 200, not 200.0
+Json written_value(double si, double (*to_file)(double), double (*to_si)(double)) {
+  const double x = json_read::shortest_file_value(si, to_file, to_si);
   if (x == std::floor(x) && std::abs(x) < 1e15) return Json(static_cast<long long>(x));
   return Json(x);
+}
+
+Json file_value(double si, double (*to_file)(double), double (*to_si)(double),
+                const std::string& path) {
+  if (!std::isfinite(si)) throw InputError(path + ": not a finite number");
+  return written_value(si, to_file, to_si);
 }
 
 Json mm(double m, const std::string& path) { return file_value(m, m_to_mm, mm_to_m, path); }
@@ -272,7 +280,7 @@ Design read_design_json(const std::string& text) {
   return design;
 }
 
-std::string write_design_json(const Design& design) {
+std::string write_design_json(const Design& design, JsonLayout layout) {
   Json root;
   root["format"] = kFormat;
   root["version"] = kVersion;
@@ -294,9 +302,15 @@ std::string write_design_json(const Design& design) {
     const std::string path = "wings[" + std::to_string(j) + "]";
     Json outline = Json::array();
     for (std::size_t i = 0; i < wing.outline_m.size(); ++i) {
-      const std::string point_path = path + ".outline_mm[" + std::to_string(i) + "]";
-      outline.push_back({mm(wing.outline_m[i].x(), point_path + "[0]"),
-                         mm(wing.outline_m[i].y(), point_path + "[1]")});
+      const Eigen::Vector2d& point = wing.outline_m[i];
+      for (int k = 0; k < 2; ++k) {  // the field's name is built only when it is needed
+        if (!std::isfinite(point[k])) {
+          throw InputError(path + ".outline_mm[" + std::to_string(i) + "][" + std::to_string(k) +
+                           "]: not a finite number");
+        }
+      }
+      outline.push_back(
+          {written_value(point.x(), m_to_mm, mm_to_m), written_value(point.y(), m_to_mm, mm_to_m)});
     }
     Json out;
     out["outline_mm"] = std::move(outline);
@@ -309,6 +323,8 @@ std::string write_design_json(const Design& design) {
   }
   merge_unknown(root, extra_object(design.extra_json, "extra_json"));
   // invalid UTF-8 in a name set by code is replaced rather than thrown
+  if (layout == JsonLayout::compact)
+    return root.dump(-1, ' ', false, Json::error_handler_t::replace);
   std::string text;
   pretty(root, 0, text);
   return text;

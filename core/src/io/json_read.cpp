@@ -56,21 +56,34 @@ const char* type_name(const Json& value) {
   return value.is_number() ? "number" : value.type_name();
 }
 
+// Most file values have a few decimals (typed, or drawn on the app's 0.001 mm grid): k / 10^p
+// is then the double strtod gives for that decimal (one correctly rounded division), found
+// without formatting; counting digits with snprintf and strtod, the rest, cost a large
+// design 32 000 of those per edit.
 double shortest_file_value(double si, double (*to_file)(double), double (*to_si)(double)) {
   const double x = to_file(si);
+  const auto gives_back = [&](double candidate) { return to_si(candidate) == si; };
+  constexpr double kExactInteger = 9007199254740992.0;  // 2^53
+  double power = 1.0;
+  for (int decimals = 0; decimals <= 6; ++decimals, power *= 10.0) {
+    const double scaled = std::nearbyint(x * power);
+    if (!(std::abs(scaled) < kExactInteger)) break;
+    const double candidate = scaled / power;
+    if (gives_back(candidate)) return candidate;
+  }
   for (int digits = 1; digits <= 17; ++digits) {
     char buffer[40];
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
     const double candidate = std::strtod(buffer, nullptr);
-    if (to_si(candidate) == si) return candidate;
+    if (gives_back(candidate)) return candidate;
   }
   // the conversion is off by an ulp: try the neighbours of x
   double below = x, above = x;
   for (int step = 0; step < 4; ++step) {
     below = std::nextafter(below, -HUGE_VAL);
     above = std::nextafter(above, HUGE_VAL);
-    if (to_si(below) == si) return below;
-    if (to_si(above) == si) return above;
+    if (gives_back(below)) return below;
+    if (gives_back(above)) return above;
   }
   return x;
 }
