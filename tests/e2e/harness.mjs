@@ -79,8 +79,6 @@ export async function waitReady(page) {
   await page.waitForFunction(() => window.__bambooApp?.ready === true, null, { timeout: 45000 });
 }
 
-/// Chooses an example from the menu and waits until it is open and, unless `flight` is
-/// false, until its flight has been computed.
 /// Polls `fn(arg)` in the page until it resolves truthy (waitForFunction does not await an
 /// async predicate: its promise counts as truthy at once). Throws after `timeout_ms`.
 export async function waitForAsync(page, fn, arg, timeout_ms = 30000) {
@@ -98,6 +96,8 @@ export async function reveal(page, selector) {
   if (await page.isVisible('#toolbar-menu')) await page.click('#toolbar-menu');
 }
 
+/// Chooses an example from the menu and waits until it is open and, unless `flight` is
+/// false, until its flight has been computed.
 export async function openExample(page, file, { flight = true } = {}) {
   await reveal(page, '#examples');
   // the design before, so that the wait is for this example (an earlier "Opened" message

@@ -215,7 +215,7 @@ function drawFlights(ctx, w, h, flights) {
   ctx.setLineDash([]);
   ctx.globalAlpha = 1;
   const roughMain = roughFrom_s(flights[primary].result);
-  if (roughMain !== null) drawRoughMark(ctx, plot, X(roughMain));
+  const roughLabel = roughMain === null ? null : drawRoughMark(ctx, plot, X(roughMain));
   for (let i = 0; i < flights.length; i++) {
     const r = flights[i].result;
     if (!r.failed || r.failure_time_s == null) continue;
@@ -225,19 +225,10 @@ function drawFlights(ctx, w, h, flights) {
   ctx.globalAlpha = 1;
   ctx.restore();
 
-  const story = drawStory(ctx, plot, main, X, YH, launchLabel);
-  if (
-    !overlaps(
-      story.bx,
-      story.by,
-      story.w,
-      story.h,
-      launchLabel.x,
-      launchLabel.y,
-      launchLabel.w,
-      launchLabel.h,
-    )
-  ) {
+  const labels = roughLabel ? [launchLabel, roughLabel] : [launchLabel];
+  const story = drawStory(ctx, plot, main, X, YH, labels);
+  // the launch height's name gives way to the story and to the rough mark's name
+  if (![story, roughLabel].some((box) => box && boxesOverlap(box, launchLabel))) {
     drawLaunchLabel(ctx, launchLabel);
   }
   drawLegend(ctx, plot, flights, primary);
@@ -358,7 +349,8 @@ function strokeSeries(ctx, t, v, X, Y, color, lineWidth, from = 0, to = t.length
   ctx.stroke();
 }
 
-// a thin dotted line where the model stops holding, named at the top of the plot
+// a thin dotted line where the model stops holding, named at the foot of the plot (the
+// curves and the story keep to the upper part before that time); returns the name's box
 function drawRoughMark(ctx, plot, x) {
   ctx.save();
   ctx.strokeStyle = kInkSoft;
@@ -373,11 +365,14 @@ function drawRoughMark(ctx, plot, x) {
   ctx.textBaseline = 'top';
   const text = t('live.roughMark');
   const w = ctx.measureText(text).width;
-  // right of the line when it fits, else left of it
-  const right = x + 4 + w <= plot.x1 - 2;
-  ctx.textAlign = right ? 'left' : 'right';
-  ctx.fillText(text, right ? x + 4 : x - 4, plot.y0 + 4);
+  const h = 14;
+  // left of the line when it fits, else right of it, and never past the plot's edges
+  const left = x - 4 - w >= plot.x0 + 2 ? x - 4 - w : Math.min(x + 4, plot.x1 - 2 - w);
+  const top = plot.y1 - 4 - h;
+  ctx.textAlign = 'left';
+  ctx.fillText(text, left, top);
   ctx.restore();
+  return { x: left, y: top, w, h };
 }
 
 // the "refining" mark in the bottom right corner, below the spin ticks, when it clears the
@@ -440,7 +435,8 @@ function summary(result) {
   return t('flight.flies', { time, up });
 }
 
-// the words beside the red X, or beside the highest point when it does not tip over
+// the words beside the red X, or beside the highest point when it does not tip over, where
+// they hide the least of the curve and of the labels in `avoid` (boxes {x, y, w, h})
 function drawStory(ctx, plot, result, X, YH, avoid) {
   let x;
   let y;
@@ -480,10 +476,11 @@ function drawStory(ctx, plot, result, X, YH, avoid) {
   for (const [dx, dy] of kStorySides) {
     const bx = clamp(dx > 0 ? x + 12 : x - 12 - boxW, plot.x0 + 2, plot.x1 - boxW - 2);
     const by = clamp(dy > 0 ? y + 10 : y - 10 - boxH, plot.y0 + 2, plot.y1 - boxH - 2);
+    const box = { x: bx, y: by, w: boxW, h: boxH };
     const hidden =
       samplesInside(result, X, YH, bx, by, boxW, boxH) +
-      (overlaps(bx, by, boxW, boxH, avoid.x, avoid.y, avoid.w, avoid.h) ? kHidesLabel : 0) +
-      (overlaps(bx, by, boxW, boxH, x - 6, y - 6, 12, 12) ? kHidesPoint : 0);
+      avoid.filter((a) => boxesOverlap(box, a)).length * kHidesLabel +
+      (boxesOverlap(box, { x: x - 6, y: y - 6, w: 12, h: 12 }) ? kHidesPoint : 0);
     if (!best || hidden < best.hidden) best = { bx, by, hidden };
   }
   ctx.font = font;
@@ -495,7 +492,7 @@ function drawStory(ctx, plot, result, X, YH, avoid) {
     ctx.fillStyle = i === 0 && failed ? kFailColor : kInk;
     ctx.fillText(lines[i], best.bx + 4, best.by + 4 + i * lineH);
   }
-  return { bx: best.bx, by: best.by, w: boxW, h: boxH };
+  return { x: best.bx, y: best.by, w: boxW, h: boxH };
 }
 
 function widest(ctx, lines, font) {
@@ -505,8 +502,9 @@ function widest(ctx, lines, font) {
   return w;
 }
 
-function overlaps(ax, ay, aw, ah, bx, by, bw, bh) {
-  return ax < bx + bw && bx < ax + aw && ay < by + bh && by < ay + ah;
+// boxes {x, y, w, h} in CSS px
+function boxesOverlap(a, b) {
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
 }
 
 function clamp(v, lo, hi) {
