@@ -107,6 +107,14 @@ class CoefficientTable {
     AeroCoefficients value, per_rad, per_reynolds;
   };
   Slopes slopes(double alpha_rad, double reynolds) const;
+  /// Where `lookup` writes the slopes, one array of n each.
+  struct SlopeArrays {
+    double *cd_per_rad, *cl_per_rad, *cd_per_reynolds, *cl_per_reynolds;
+  };
+  /// operator() (and slopes() when `slopes` is given) at n points at once, the same numbers,
+  /// in passes without branches that the compiler vectorises: the simulator's element batches.
+  void lookup(int n, const double* alpha_rad, const double* reynolds, double* cd, double* cl,
+              const SlopeArrays* slopes = nullptr) const;
   const AeroModel& model() const { return model_; }
   int alpha_count() const { return alpha_count_; }           // nodes over [0, pi/2]
   int reynolds_count() const { return reynolds_count_; }     // nodes over the clamp range

@@ -11,6 +11,7 @@
 // and c_l exactly odd in floating point, in `evaluate` and in the table alike.
 #include "bamboo/aero.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bamboo {
@@ -235,6 +236,78 @@ CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
     nr = nr_next;
   }
   set_grid(na, nr, error.alpha + error.reynolds);
+}
+
+void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reynolds, double* cd,
+                              double* cl, const SlopeArrays* slopes) const {
+  constexpr int kChunk = 16;  // the scratch arrays below stay in L1
+  for (int start = 0; start < n; start += kChunk) {
+    const int m = std::min(kChunk, n - start);
+    const double* alpha = alpha_rad + start;
+    const double* re = reynolds + start;
+    // half turns are rare (the simulator passes [-pi/2, pi/2]): folded in a copy when present
+    double folded[kChunk];
+    bool outside = false;
+    for (int k = 0; k < m; ++k) outside |= !(std::fabs(alpha[k]) <= kHalfPi);
+    if (outside) {
+      for (int k = 0; k < m; ++k) folded[k] = fold_alpha_rad(alpha[k]);
+      alpha = folded;
+    }
+    // the cells, as cell() finds them: grid coordinates clamped by selects, a NaN becomes 0
+    int corner[kChunk];
+    double fa[kChunk], fr[kChunk], sign[kChunk], inside[kChunk];
+    for (int k = 0; k < m; ++k) {
+      double ta = std::fabs(alpha[k]) * alpha_step_inv_;
+      double tr = (re[k] - reynolds_min_) * reynolds_step_inv_;
+      inside[k] = tr > 0.0 && tr < reynolds_last_ ? 1.0 : 0.0;
+      ta = ta > 0.0 ? ta : 0.0;
+      tr = tr > 0.0 ? tr : 0.0;
+      ta = ta < alpha_last_ ? ta : alpha_last_;
+      tr = tr < reynolds_last_ ? tr : reynolds_last_;
+      const int ia = std::min(int(ta), alpha_count_ - 2);
+      const int ir = std::min(int(tr), reynolds_count_ - 2);
+      corner[k] = ia * reynolds_count_ + ir;
+      fa[k] = ta - ia;
+      fr[k] = tr - ir;
+      sign[k] = std::copysign(1.0, alpha[k]);
+    }
+    // the cells' corners (the only loads that cannot be vector loads)
+    double d00[kChunk], d01[kChunk], d10[kChunk], d11[kChunk];
+    double l00[kChunk], l01[kChunk], l10[kChunk], l11[kChunk];
+    for (int k = 0; k < m; ++k) {
+      const AeroCoefficients* c00 = &grid_[std::size_t(corner[k])];
+      const AeroCoefficients* c10 = c00 + reynolds_count_;
+      d00[k] = c00[0].cd;
+      d01[k] = c00[1].cd;
+      d10[k] = c10[0].cd;
+      d11[k] = c10[1].cd;
+      l00[k] = c00[0].cl;
+      l01[k] = c00[1].cl;
+      l10[k] = c10[0].cl;
+      l11[k] = c10[1].cl;
+    }
+    // bilinear, in operator()'s order of operations
+    for (int k = 0; k < m; ++k) {
+      const double w00 = (1.0 - fa[k]) * (1.0 - fr[k]), w01 = (1.0 - fa[k]) * fr[k];
+      const double w10 = fa[k] * (1.0 - fr[k]), w11 = fa[k] * fr[k];
+      cd[start + k] = w00 * d00[k] + w01 * d01[k] + w10 * d10[k] + w11 * d11[k];
+      cl[start + k] = sign[k] * (w00 * l00[k] + w01 * l01[k] + w10 * l10[k] + w11 * l11[k]);
+    }
+    if (!slopes) continue;
+    // the cell's slopes, in slopes()' order of operations
+    for (int k = 0; k < m; ++k) {
+      const double da = alpha_step_inv_;
+      const double dr = inside[k] * reynolds_step_inv_;
+      const double a = fa[k], r = fr[k];
+      slopes->cd_per_rad[start + k] =
+          sign[k] * da * ((1.0 - r) * (d10[k] - d00[k]) + r * (d11[k] - d01[k]));
+      slopes->cl_per_rad[start + k] = da * ((1.0 - r) * (l10[k] - l00[k]) + r * (l11[k] - l01[k]));
+      slopes->cd_per_reynolds[start + k] =
+          dr * ((1.0 - a) * (d01[k] - d00[k]) + a * (d11[k] - d10[k]));
+      slopes->cl_per_reynolds[start + k] =
+          sign[k] * dr * ((1.0 - a) * (l01[k] - l00[k]) + a * (l11[k] - l10[k]));
+    }
+  }
 }
 
 void CoefficientTable::set_grid(int na, int nr, double error_estimate) {

@@ -110,6 +110,64 @@ struct Batch {
   double dfx[kBatch], dfy[kBatch], dfz[kBatch];
 };
 
+// a running sum of forces f at points p and of their torques p x f, in element order, in plain
+// doubles: with Eigen vectors here g++ stored single lanes and reloaded them as pairs, a
+// store-forwarding stall that was the loop's costliest instruction
+class Sums {
+ public:
+  void add(double px, double py, double pz, double fx, double fy, double fz) {
+    f_[0] += fx;
+    f_[1] += fy;
+    f_[2] += fz;
+    t_[0] += py * fz - pz * fy;
+    t_[1] += pz * fx - px * fz;
+    t_[2] += px * fy - py * fx;
+  }
+  Eigen::Vector3d force() const { return Eigen::Vector3d(f_[0], f_[1], f_[2]); }
+  Eigen::Vector3d torque() const { return Eigen::Vector3d(t_[0], t_[1], t_[2]); }
+
+ private:
+  double f_[3] = {0.0, 0.0, 0.0};
+  double t_[3] = {0.0, 0.0, 0.0};
+};
+
+// the same for the gradient's response: d force / dw and d torque / dw weighted by
+// w = g . p_disk / R for g along X (wx) and along Z (wz), and d thrust moment / dg
+class GradientSums {
+ public:
+  void add(double wx, double wz, double fx, double fy, double fz, double tx, double ty, double tz,
+           double dx, double dz) {
+    const double f[3] = {fx, fy, fz}, t[3] = {tx, ty, tz};
+    for (int i = 0; i < 3; ++i) {
+      force_x_[i] += wx * f[i];
+      force_z_[i] += wz * f[i];
+      torque_x_[i] += wx * t[i];
+      torque_z_[i] += wz * t[i];
+    }
+    moment_[0] += fy * dx * wx;
+    moment_[1] += fy * dx * wz;
+    moment_[2] += fy * dz * wx;
+    moment_[3] += fy * dz * wz;
+  }
+  void write(GradientResponse* r) const {
+    for (int i = 0; i < 3; ++i) {
+      r->force_per_gradient(i, 0) = force_x_[i];
+      r->force_per_gradient(i, 2) = force_z_[i];
+      r->torque_per_gradient(i, 0) = torque_x_[i];
+      r->torque_per_gradient(i, 2) = torque_z_[i];
+    }
+    r->thrust_moment_per_gradient(0, 0) = moment_[0];
+    r->thrust_moment_per_gradient(0, 2) = moment_[1];
+    r->thrust_moment_per_gradient(2, 0) = moment_[2];
+    r->thrust_moment_per_gradient(2, 2) = moment_[3];
+  }
+
+ private:
+  double force_x_[3] = {0.0, 0.0, 0.0}, force_z_[3] = {0.0, 0.0, 0.0};
+  double torque_x_[3] = {0.0, 0.0, 0.0}, torque_z_[3] = {0.0, 0.0, 0.0};
+  double moment_[4] = {0.0, 0.0, 0.0, 0.0};  // (0, 0), (0, 2), (2, 0), (2, 2)
+};
+
 }  // namespace
 
 double angle_of_attack_rad(double normal_speed, double tangential_speed) {
@@ -172,6 +230,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
   const double* area = elements.area_m2.data();
   const double* chord = elements.chord_m.data();
 
+  Sums sums;
+  double moment_x = 0.0, moment_z = 0.0;
+  GradientSums gradient;
   Batch b;
   for (std::size_t start = 0; start < n; start += kBatch) {
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, n - start));
@@ -210,21 +271,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       b.reynolds[k] = kReynoldsPerSpeedChord * speed * chord[s + k];
     }
     // the coefficients: one table lookup each (with the cell's slopes for the response)
-    for (int k = 0; k < m; ++k) {
-      if (response) {
-        const CoefficientTable::Slopes c = coefficients.slopes(b.alpha[k], b.reynolds[k]);
-        b.cd[k] = c.value.cd;
-        b.cl[k] = c.value.cl;
-        b.cd_per_rad[k] = c.per_rad.cd;
-        b.cl_per_rad[k] = c.per_rad.cl;
-        b.cd_per_reynolds[k] = c.per_reynolds.cd;
-        b.cl_per_reynolds[k] = c.per_reynolds.cl;
-      } else {
-        const AeroCoefficients c = coefficients(b.alpha[k], b.reynolds[k]);
-        b.cd[k] = c.cd;
-        b.cl[k] = c.cl;
-      }
-    }
+    const CoefficientTable::SlopeArrays slopes{b.cd_per_rad, b.cl_per_rad, b.cd_per_reynolds,
+                                               b.cl_per_reynolds};
+    coefficients.lookup(m, b.alpha, b.reynolds, b.cd, b.cl, response ? &slopes : nullptr);
     // the forces, eqs. 3-4 ((v x n) x v = n |v|^2 - v (v.n), of length |v| |v_t|); an element
     // in still air feels none
     for (int k = 0; k < m; ++k) {
@@ -241,12 +290,11 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
     }
     // the sums, in element order
     for (int k = 0; k < m; ++k) {
-      const Eigen::Vector3d p(b.px[k], b.py[k], b.pz[k]);
-      const Eigen::Vector3d force(b.fx[k], b.fy[k], b.fz[k]);
-      const Eigen::Vector3d disk_point(p.x() + ax, 0.0, p.z() + az);
-      loads.force_N += force;
-      loads.torque_N_m += p.cross(force);
-      loads.thrust_moment_N_m += force.y() * disk_point;
+      const double px = b.px[k], py = b.py[k], pz = b.pz[k];
+      const double fx = b.fx[k], fy = b.fy[k], fz = b.fz[k];
+      sums.add(px, py, pz, fx, fy, fz);
+      moment_x += fy * (px + ax);  // the thrust's first moment over the disk
+      moment_z += fy * (pz + az);
     }
     if (response) {
       // d force / dw at each element, and w = g . disk_point / R
@@ -260,22 +308,13 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
                          AeroCoefficients{b.cd_per_reynolds[k], b.cl_per_reynolds[k]},
                          kHalfRho * area[s + k], chord[s + k], &b.dfx[k], &b.dfy[k], &b.dfz[k]);
       }
-      Eigen::Matrix3d& f_g = response->force_per_gradient;
-      Eigen::Matrix3d& t_g = response->torque_per_gradient;
-      Eigen::Matrix3d& m_g = response->thrust_moment_per_gradient;
       for (int k = 0; k < m; ++k) {
         const double dx = b.px[k] + ax, dz = b.pz[k] + az;  // the disk point
         const double wx = dx / inflow.radius_m, wz = dz / inflow.radius_m;
-        const Eigen::Vector3d d_force(b.dfx[k], b.dfy[k], b.dfz[k]);
-        const Eigen::Vector3d d_torque = Eigen::Vector3d(b.px[k], b.py[k], b.pz[k]).cross(d_force);
-        f_g.col(0) += wx * d_force;
-        f_g.col(2) += wz * d_force;
-        t_g.col(0) += wx * d_torque;
-        t_g.col(2) += wz * d_torque;
-        m_g(0, 0) += b.dfy[k] * dx * wx;
-        m_g(0, 2) += b.dfy[k] * dx * wz;
-        m_g(2, 0) += b.dfy[k] * dz * wx;
-        m_g(2, 2) += b.dfy[k] * dz * wz;
+        const double fx = b.dfx[k], fy = b.dfy[k], fz = b.dfz[k];
+        const double px = b.px[k], py = b.py[k], pz = b.pz[k];
+        const double tx = py * fz - pz * fy, ty = pz * fx - px * fz, tz = px * fy - py * fx;
+        gradient.add(wx, wz, fx, fy, fz, tx, ty, tz, dx, dz);
       }
     }
     if (states) {
@@ -291,6 +330,10 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       }
     }
   }
+  loads.force_N = sums.force();
+  loads.torque_N_m = sums.torque();
+  loads.thrust_moment_N_m = Eigen::Vector3d(moment_x, 0.0, moment_z);
+  if (response) gradient.write(response);
   return loads;
 }
 
