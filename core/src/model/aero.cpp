@@ -241,6 +241,13 @@ CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
 void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reynolds, double* cd,
                               double* cl, const SlopeArrays* slopes) const {
   constexpr int kChunk = 16;  // the scratch arrays below stay in L1
+  // the grid's constants in locals: stores through the output pointers cannot change them
+  const double alpha_step_inv = alpha_step_inv_, alpha_last = alpha_last_;
+  const double reynolds_min = reynolds_min_, reynolds_step_inv = reynolds_step_inv_;
+  const double reynolds_last = reynolds_last_;
+  const int alpha_top = alpha_count_ - 2, reynolds_top = reynolds_count_ - 2;
+  const int stride = reynolds_count_;
+  const AeroCoefficients* grid = grid_.data();
   for (int start = 0; start < n; start += kChunk) {
     const int m = std::min(kChunk, n - start);
     const double* alpha = alpha_rad + start;
@@ -257,16 +264,16 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
     int corner[kChunk];
     double fa[kChunk], fr[kChunk], sign[kChunk], inside[kChunk];
     for (int k = 0; k < m; ++k) {
-      double ta = std::fabs(alpha[k]) * alpha_step_inv_;
-      double tr = (re[k] - reynolds_min_) * reynolds_step_inv_;
-      inside[k] = tr > 0.0 && tr < reynolds_last_ ? 1.0 : 0.0;
+      double ta = std::fabs(alpha[k]) * alpha_step_inv;
+      double tr = (re[k] - reynolds_min) * reynolds_step_inv;
+      inside[k] = (tr > 0.0) & (tr < reynolds_last) ? 1.0 : 0.0;
       ta = ta > 0.0 ? ta : 0.0;
       tr = tr > 0.0 ? tr : 0.0;
-      ta = ta < alpha_last_ ? ta : alpha_last_;
-      tr = tr < reynolds_last_ ? tr : reynolds_last_;
-      const int ia = std::min(int(ta), alpha_count_ - 2);
-      const int ir = std::min(int(tr), reynolds_count_ - 2);
-      corner[k] = ia * reynolds_count_ + ir;
+      ta = ta < alpha_last ? ta : alpha_last;
+      tr = tr < reynolds_last ? tr : reynolds_last;
+      const int ia = std::min(int(ta), alpha_top);
+      const int ir = std::min(int(tr), reynolds_top);
+      corner[k] = ia * stride + ir;
       fa[k] = ta - ia;
       fr[k] = tr - ir;
       sign[k] = std::copysign(1.0, alpha[k]);
@@ -275,8 +282,8 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
     double d00[kChunk], d01[kChunk], d10[kChunk], d11[kChunk];
     double l00[kChunk], l01[kChunk], l10[kChunk], l11[kChunk];
     for (int k = 0; k < m; ++k) {
-      const AeroCoefficients* c00 = &grid_[std::size_t(corner[k])];
-      const AeroCoefficients* c10 = c00 + reynolds_count_;
+      const AeroCoefficients* c00 = grid + corner[k];
+      const AeroCoefficients* c10 = c00 + stride;
       d00[k] = c00[0].cd;
       d01[k] = c00[1].cd;
       d10[k] = c10[0].cd;
@@ -296,8 +303,8 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
     if (!slopes) continue;
     // the cell's slopes, in slopes()' order of operations
     for (int k = 0; k < m; ++k) {
-      const double da = alpha_step_inv_;
-      const double dr = inside[k] * reynolds_step_inv_;
+      const double da = alpha_step_inv;
+      const double dr = inside[k] * reynolds_step_inv;
       const double a = fa[k], r = fr[k];
       slopes->cd_per_rad[start + k] =
           sign[k] * da * ((1.0 - r) * (d10[k] - d00[k]) + r * (d11[k] - d01[k]));

@@ -34,9 +34,10 @@ constexpr double kStill_m2_s2 = 1e-18;  // below this the element sees no air
 // atan(u) for |u| <= tan(pi/12) by its Taylor series: the first omitted term is below 3e-10
 inline double small_atan(double u) {
   const double u2 = u * u;
-  return u * (1.0 -
-              u2 * (1.0 / 3 -
-                    u2 * (1.0 / 5 - u2 * (1.0 / 7 - u2 * (1.0 / 9 - u2 * (1.0 / 11 - u2 / 13))))));
+  return u *
+         (1.0 - u2 * (1.0 / 3 -
+                      u2 * (1.0 / 5 -
+                            u2 * (1.0 / 7 - u2 * (1.0 / 9 - u2 * (1.0 / 11 - u2 * (1.0 / 13)))))));
 }
 
 // atan2(-normal_speed, tangential_speed) with tangential_speed >= 0 (libm's is the costliest
@@ -68,15 +69,15 @@ inline void force_per_inflow(double vx, double vy, double vz, double nx, double 
                              double cl, const AeroCoefficients& per_rad,
                              const AeroCoefficients& per_reynolds, double q_area, double chord_m,
                              double* dfx, double* dfy, double* dfz) {
-  const double speed_safe = still ? 1.0 : speed;
-  const double tangential_safe = lifts ? tangential : 1.0;
+  // two divisions by safe denominators every time, then selects: no branch
+  const double per_speed = 1.0 / (still ? 1.0 : speed);
+  const double per_tangential = 1.0 / (lifts ? tangential : 1.0);
   const double speed2 = speed * speed, vn = vx * nx + vy * ny + vz * nz;
-  const double d_speed = vy / speed_safe;
-  // divisions by safe denominators every time, then selects: no branch
-  const double tangential_rate = (vy - vn * ny) / tangential_safe;
+  const double d_speed = vy * per_speed;
+  const double tangential_rate = (vy - vn * ny) * per_tangential;
   const double d_tangential = lifts ? tangential_rate : 0.0;
   // alpha = atan2(-v.n, v_t)
-  const double alpha_rate = (vn * d_tangential - tangential * ny) / (speed_safe * speed_safe);
+  const double alpha_rate = (vn * d_tangential - tangential * ny) * (per_speed * per_speed);
   const double d_alpha = lifts ? alpha_rate : 0.0;
   const double d_reynolds = kReynoldsPerSpeedChord * chord_m * d_speed;
   const double d_cd = per_rad.cd * d_alpha + per_reynolds.cd * d_reynolds;
@@ -85,9 +86,9 @@ inline void force_per_inflow(double vx, double vy, double vz, double nx, double 
   const double drag_rate = still ? 0.0 : q_area * (d_cd * speed + cd * d_speed);
   const double drag = still ? 0.0 : q_area * cd * speed;
   // lift: q (d_cl r + c_l d_r) N + q c_l r dN, r = |v| / v_t, N = |v|^2 n - vn v
-  const double ratio = speed / tangential_safe;
+  const double ratio = speed * per_tangential;
   const double d_ratio =
-      (d_speed * tangential - speed * d_tangential) / (tangential_safe * tangential_safe);
+      (d_speed * tangential - speed * d_tangential) * (per_tangential * per_tangential);
   const double lift_rate = lifts ? q_area * (d_cl * ratio + cl * d_ratio) : 0.0;
   const double lift = lifts ? q_area * cl * ratio : 0.0;
   const double two_vy = 2.0 * vy;
@@ -103,11 +104,18 @@ struct Batch {
   double vx[kBatch], vy[kBatch], vz[kBatch];  // air velocity relative to the element
   double w[kBatch];                           // the wake's inflow there
   double speed2[kBatch], speed[kBatch], vn[kBatch], tangential[kBatch];
-  double alpha[kBatch], reynolds[kBatch], cd[kBatch], cl[kBatch];
+  double alpha[kBatch], reynolds[kBatch];
   double fx[kBatch], fy[kBatch], fz[kBatch];
-  // only for the gradient response: the table's slopes and d force / dw
+  double dfx[kBatch], dfy[kBatch], dfz[kBatch];  // only for the gradient response: d force / dw
+};
+
+// the table lookup's side of a batch, apart from Batch: its address goes to the table, and a
+// Batch whose address had escaped could, to the compiler, alias the element arrays, which
+// stops it vectorising the passes that write to the batch
+struct Coefficients {
+  double alpha[kBatch], reynolds[kBatch], cd[kBatch], cl[kBatch];
+  // only for the gradient response: the table's slopes
   double cd_per_rad[kBatch], cl_per_rad[kBatch], cd_per_reynolds[kBatch], cl_per_reynolds[kBatch];
-  double dfx[kBatch], dfy[kBatch], dfz[kBatch];
 };
 
 // a running sum of forces f at points p and of their torques p x f, in element order, in plain
@@ -234,6 +242,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
   double moment_x = 0.0, moment_z = 0.0;
   GradientSums gradient;
   Batch b;
+  Coefficients c;
+  const CoefficientTable::SlopeArrays slopes{c.cd_per_rad, c.cl_per_rad, c.cd_per_reynolds,
+                                             c.cl_per_reynolds};
   for (std::size_t start = 0; start < n; start += kBatch) {
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, n - start));
     const std::size_t s = start;
@@ -271,9 +282,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       b.reynolds[k] = kReynoldsPerSpeedChord * speed * chord[s + k];
     }
     // the coefficients: one table lookup each (with the cell's slopes for the response)
-    const CoefficientTable::SlopeArrays slopes{b.cd_per_rad, b.cl_per_rad, b.cd_per_reynolds,
-                                               b.cl_per_reynolds};
-    coefficients.lookup(m, b.alpha, b.reynolds, b.cd, b.cl, response ? &slopes : nullptr);
+    std::copy(b.alpha, b.alpha + m, c.alpha);
+    std::copy(b.reynolds, b.reynolds + m, c.reynolds);
+    coefficients.lookup(m, c.alpha, c.reynolds, c.cd, c.cl, response ? &slopes : nullptr);
     // the forces, eqs. 3-4 ((v x n) x v = n |v|^2 - v (v.n), of length |v| |v_t|); an element
     // in still air feels none
     for (int k = 0; k < m; ++k) {
@@ -281,12 +292,13 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       const bool still = speed2 < kStill_m2_s2;
       const bool lifts = (speed2 >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
       const double q_area = kHalfRho * area[s + k];
-      const double drag = still ? 0.0 : q_area * b.cd[k] * speed;
-      const double lift = lifts ? q_area * b.cl[k] * speed2 : 0.0;
+      const double drag = still ? 0.0 : q_area * c.cd[k] * speed;
+      const double lift = lifts ? q_area * c.cl[k] * speed2 : 0.0;
       const double across = lifts ? speed * b.tangential[k] : 1.0;
-      b.fx[k] = lift * ((speed2 * nx[s + k] - vn * b.vx[k]) / across) - drag * b.vx[k];
-      b.fy[k] = lift * ((speed2 * ny[s + k] - vn * b.vy[k]) / across) - drag * b.vy[k];
-      b.fz[k] = lift * ((speed2 * nz[s + k] - vn * b.vz[k]) / across) - drag * b.vz[k];
+      const double lift_per_across = lift / across;  // one division, not three
+      b.fx[k] = lift_per_across * (speed2 * nx[s + k] - vn * b.vx[k]) - drag * b.vx[k];
+      b.fy[k] = lift_per_across * (speed2 * ny[s + k] - vn * b.vy[k]) - drag * b.vy[k];
+      b.fz[k] = lift_per_across * (speed2 * nz[s + k] - vn * b.vz[k]) - drag * b.vz[k];
     }
     // the sums, in element order
     for (int k = 0; k < m; ++k) {
@@ -303,9 +315,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
         const bool still = b.speed2[k] < kStill_m2_s2;
         const bool lifts = (b.speed2[k] >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
         force_per_inflow(b.vx[k], b.vy[k], b.vz[k], nx[s + k], ny[s + k], nz[s + k], speed,
-                         b.tangential[k], still, lifts, b.cd[k], b.cl[k],
-                         AeroCoefficients{b.cd_per_rad[k], b.cl_per_rad[k]},
-                         AeroCoefficients{b.cd_per_reynolds[k], b.cl_per_reynolds[k]},
+                         b.tangential[k], still, lifts, c.cd[k], c.cl[k],
+                         AeroCoefficients{c.cd_per_rad[k], c.cl_per_rad[k]},
+                         AeroCoefficients{c.cd_per_reynolds[k], c.cl_per_reynolds[k]},
                          kHalfRho * area[s + k], chord[s + k], &b.dfx[k], &b.dfy[k], &b.dfz[k]);
       }
       for (int k = 0; k < m; ++k) {
@@ -325,7 +337,7 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
         if (b.speed2[k] < kStill_m2_s2) continue;
         e.alpha_rad = b.alpha[k];
         e.reynolds = b.reynolds[k];
-        e.coefficients = AeroCoefficients{b.cd[k], b.cl[k]};
+        e.coefficients = AeroCoefficients{c.cd[k], c.cl[k]};
         e.force_N = Eigen::Vector3d(b.fx[k], b.fy[k], b.fz[k]);
       }
     }
