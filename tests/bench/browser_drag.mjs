@@ -33,6 +33,8 @@ const kSimRounds = 5;
 const kSimWarmup = 30; // Liftoff first; V8 tiers hot functions up to TurboFan meanwhile
 const kSimRepeats = 31;
 const kThrottleRates = [1, 4];
+// the views whose main-thread ms web/app/sim/live.mjs records for each edit and answer
+const kParts = ['graph', 'topView', 'panel', 'view3d', 'verdict'];
 const kBigTimeout_ms = 180000; // the big design's full flight takes seconds, more at 4x
 
 // pins every process below this one (Chromium's and its threads) to `cpus`: core 0 as the
@@ -89,11 +91,13 @@ async function dragRun(page, moves) {
   const lastSeq = Math.max(...timings.map((x) => x.seq));
   const firstSeq = lastSeq - moves + 1;
   const main_ms = [];
+  const parts_ms = Object.fromEntries(kParts.map((part) => [part, []]));
   const coarse_ms = [];
   const coarseSim_ms = [];
   for (let seq = firstSeq; seq <= lastSeq; seq++) {
     const mine = timings.filter((x) => x.seq === seq);
     main_ms.push(mine.reduce((sum, x) => sum + x.main_ms, 0));
+    for (const part of kParts) parts_ms[part].push(mine.reduce((sum, x) => sum + (x.parts[part] ?? 0), 0));
     const coarse = mine.find((x) => x.kind === 'answer' && x.quality === 'coarse');
     if (coarse) {
       coarse_ms.push(coarse.latency_ms);
@@ -104,6 +108,7 @@ async function dragRun(page, moves) {
   return {
     moves,
     main_ms,
+    parts_ms,
     coarse_ms,
     coarseSim_ms,
     coarseShown: coarse_ms.length,
@@ -231,6 +236,12 @@ try {
         `${fmt(median(d.main_ms))} ms`,
         `main thread per move (top view, 3D, panel, graph), ${d.moves} moves`,
         big ? '< 50 ms' : d.rate === 1 ? '< 6 ms' : '< 16 ms',
+      ],
+      [
+        `  of which, ${at}`,
+        kParts.map((part) => `${part} ${fmt(median(d.parts_ms[part]))}`).join(', '),
+        'medians per move, ms (the rest: the store, the messages to the workers)',
+        '',
       ],
       [
         `drag update, ${at}: worst`,

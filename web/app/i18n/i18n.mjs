@@ -62,13 +62,23 @@ export function tCount(key, count, params = {}) {
   return t(`${key}.${form}`, { ...params, count });
 }
 
+// one formatter per language and number of decimals: making an Intl.NumberFormat costs far
+// more than using one, and a drag writes hundreds of numbers a second (panel, graph ticks)
+const numberFormats = new Map();
+
 /** `value` with `digits` decimals, in the current locale's way of writing numbers. */
 export function formatNumber(value, digits = 0) {
-  return new Intl.NumberFormat(current, {
-    minimumFractionDigits: digits,
-    maximumFractionDigits: digits,
-    useGrouping: false,
-  }).format(value);
+  const key = `${current} ${digits}`;
+  let format = numberFormats.get(key);
+  if (!format) {
+    format = new Intl.NumberFormat(current, {
+      minimumFractionDigits: digits,
+      maximumFractionDigits: digits,
+      useGrouping: false,
+    });
+    numberFormats.set(key, format);
+  }
+  return format.format(value);
 }
 
 /** True when `key` is in the English catalogue (the one every key starts in). */

@@ -57,7 +57,8 @@ export function createLive(parts) {
   let answers = new WeakMap(); // design -> { coarse, full }: { mass, result, problem }
   // for the benchmark: main-thread ms of each edit and each answer shown, and for an answer
   // the ms from its edit to the graph showing it
-  const timings = []; // { kind: 'edit' | 'answer', seq, main_ms, quality?, latency_ms?, samples? }
+  // and the share of each view (parts: { view3d, topView, panel, graph } in ms)
+  const timings = []; // { kind: 'edit' | 'answer', seq, main_ms, parts, quality?, latency_ms?, samples? }
   const trace = []; // { kind: 'edit' | 'send' | 'drop' | 'show' | 'late', seq, quality }
   let frame = 0;
   let refineTimer = 0;
@@ -103,6 +104,10 @@ export function createLive(parts) {
   };
 
   function drawGraph() {
+    timed('graph', drawGraphNow);
+  }
+
+  function drawGraphNow() {
     const { current, committed } = parts.state();
     const shown = live.shown;
     const flights = [];
@@ -123,13 +128,28 @@ export function createLive(parts) {
     });
   }
 
+  let panelShown = {};
+  const samePanel = (a, b) => a.design === b.design && a.selected === b.selected && a.mass_kg === b.mass_kg;
+
+  // for the benchmark: the main thread's ms of each view in the entry being timed
+  let partsOf = {};
+  const timed = (part, draw) => {
+    const started = performance.now();
+    draw();
+    partsOf[part] = (partsOf[part] ?? 0) + performance.now() - started;
+  };
+
   // the views that follow the design itself, drawn at once; the mass may be a step behind
   function showDesign(current, selected) {
     const mass = best(current)?.mass ?? live.shown?.mass ?? null;
-    if (mass) view3d.setDesign(current, mass);
+    if (mass) timed('view3d', () => view3d.setDesign(current, mass));
     const com = mass ? designToTop(mass.center_of_mass_m) : null;
-    editor.show({ design: current, selected, com });
-    panel.show(current, mass);
+    timed('topView', () => editor.show({ design: current, selected, com }));
+    // the panel shows the design, the chosen wing and the mass: an answer that brings the mass
+    // it already shows (the full flight after the coarse one) leaves it as it is
+    const panelNext = { design: current, selected, mass_kg: mass?.mass_kg };
+    if (!samePanel(panelShown, panelNext)) timed('panel', () => panel.show(current, mass));
+    panelShown = panelNext;
   }
 
   function show(design, answer, quality, seqOf) {
@@ -141,10 +161,12 @@ export function createLive(parts) {
     drawGraph();
     if (design === current) {
       showDesign(current, selected);
-      summary.textContent = answer.problem
-        ? t('flight.cannotFlyBecause', { problem: answer.problem })
-        : problem || summaryText(design, answer.result);
-      parts.verdict?.show(design, answer.result, answer.mass);
+      timed('verdict', () => {
+        summary.textContent = answer.problem
+          ? t('flight.cannotFlyBecause', { problem: answer.problem })
+          : problem || summaryText(design, answer.result);
+        parts.verdict?.show(design, answer.result, answer.mass);
+      });
     }
     live.updates++;
   }
@@ -162,8 +184,10 @@ export function createLive(parts) {
       record('late', job.seq, job.quality);
       return;
     }
+    partsOf = {};
     show(job.target, answer, job.quality, job.seq);
     time({
+      parts: partsOf,
       kind: 'answer',
       seq: job.seq,
       quality: job.quality,
@@ -201,6 +225,7 @@ export function createLive(parts) {
     cancelAnimationFrame(frame);
     frame = 0;
     const started = performance.now();
+    partsOf = {};
     const { current, selected } = parts.state();
     if (current !== editDesign) {
       editDesign = current;
@@ -218,7 +243,7 @@ export function createLive(parts) {
     // the graph redraws only if what it shows changed: the "before" line after a gesture,
     // or the mark that says the flight on it is being refined
     drawGraph();
-    time({ kind: 'edit', seq, main_ms: performance.now() - started });
+    time({ kind: 'edit', seq, main_ms: performance.now() - started, parts: partsOf });
   }
 
   live.request = () => {
@@ -234,6 +259,7 @@ export function createLive(parts) {
   live.updateNow = updateNow;
   /// Tells the flight on the graph again (after a language switch).
   live.retell = () => {
+    panelShown = {}; // its words too
     if (live.shown) show(live.shown.design, live.shown, live.shown.quality, live.shown.seq);
   };
   /// How often the graph really drew (for the tests of "redraw only what changed").
