@@ -9,6 +9,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "bamboo/error.h"
 #include "bamboo/io.h"
@@ -267,6 +268,46 @@ TEST(Aero, TableIsFiniteForAnyInput) {
   EXPECT_NEAR(table(0.0, 0.0).cd, evaluate(model, 0.0, model.reynolds_min).cd,
               kCoefficientTableTol);
   EXPECT_NEAR(table(0.3 + 2.0 * kPi, 1.0e4).cl, table(0.3, 1.0e4).cl, kCoefficientTableTol);
+}
+
+// the simulator's batched lookup gives exactly what the lookups one by one give, in batches
+// longer than its chunk, with and without half turns, NaN and Re outside the range among them
+TEST(Aero, TableLookupOfABatchIsTheLookupsOneByOne) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const AeroModel& model : {default_aero_model(), eight_center_rbf()}) {
+    const CoefficientTable table(model);
+    for (const bool unusual : {false, true}) {
+      std::vector<double> alpha, re;
+      for (int i = 0; i < 37; ++i) {
+        alpha.push_back(0.5 * kPi * std::sin(0.7 * i));  // both signs, within [-pi/2, pi/2]
+        re.push_back(500.0 + 3000.0 * i * i);            // below, inside and above the range
+      }
+      if (unusual) {
+        alpha[3] = 2.5;
+        alpha[20] = -7.0;
+        alpha[30] = nan;
+        re[31] = nan;
+      }
+      const std::size_t n = alpha.size();
+      std::vector<double> cd(n), cl(n), cd_a(n), cl_a(n), cd_re(n), cl_re(n);
+      const CoefficientTable::SlopeArrays slopes{cd_a.data(), cl_a.data(), cd_re.data(),
+                                                 cl_re.data()};
+      table.lookup(int(n), alpha.data(), re.data(), cd.data(), cl.data(), &slopes);
+      for (std::size_t i = 0; i < n; ++i) {
+        const CoefficientTable::Slopes one = table.slopes(alpha[i], re[i]);
+        EXPECT_EQ(cd[i], one.value.cd) << i;
+        EXPECT_EQ(cl[i], one.value.cl) << i;
+        EXPECT_EQ(cd_a[i], one.per_rad.cd) << i;
+        EXPECT_EQ(cl_a[i], one.per_rad.cl) << i;
+        EXPECT_EQ(cd_re[i], one.per_reynolds.cd) << i;
+        EXPECT_EQ(cl_re[i], one.per_reynolds.cl) << i;
+      }
+      std::vector<double> cd_only(n), cl_only(n);
+      table.lookup(int(n), alpha.data(), re.data(), cd_only.data(), cl_only.data());
+      EXPECT_EQ(cd_only, cd);
+      EXPECT_EQ(cl_only, cl);
+    }
+  }
 }
 
 TEST(Aero, TableOfABrokenModelStaysWithinItsNodeBudget) {
