@@ -97,7 +97,7 @@ async function dragRun(page, moves) {
   for (let seq = firstSeq; seq <= lastSeq; seq++) {
     const mine = timings.filter((x) => x.seq === seq);
     main_ms.push(mine.reduce((sum, x) => sum + x.main_ms, 0));
-    for (const part of kParts) parts_ms[part].push(mine.reduce((sum, x) => sum + (x.parts[part] ?? 0), 0));
+    for (const part of kParts) parts_ms[part].push(mine.reduce((sum, x) => sum + (x.parts?.[part] ?? 0), 0));
     const coarse = mine.find((x) => x.kind === 'answer' && x.quality === 'coarse');
     if (coarse) {
       coarse_ms.push(coarse.latency_ms);
