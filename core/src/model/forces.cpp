@@ -34,9 +34,10 @@ constexpr double kStill_m2_s2 = 1e-18;  // below this the element sees no air
 // atan(u) for |u| <= tan(pi/12) by its Taylor series: the first omitted term is below 3e-10
 inline double small_atan(double u) {
   const double u2 = u * u;
-  return u * (1.0 -
-              u2 * (1.0 / 3 -
-                    u2 * (1.0 / 5 - u2 * (1.0 / 7 - u2 * (1.0 / 9 - u2 * (1.0 / 11 - u2 / 13))))));
+  return u *
+         (1.0 - u2 * (1.0 / 3 -
+                      u2 * (1.0 / 5 -
+                            u2 * (1.0 / 7 - u2 * (1.0 / 9 - u2 * (1.0 / 11 - u2 * (1.0 / 13)))))));
 }
 
 // atan2(-normal_speed, tangential_speed) with tangential_speed >= 0 (libm's is the costliest
@@ -68,15 +69,15 @@ inline void force_per_inflow(double vx, double vy, double vz, double nx, double 
                              double cl, const AeroCoefficients& per_rad,
                              const AeroCoefficients& per_reynolds, double q_area, double chord_m,
                              double* dfx, double* dfy, double* dfz) {
-  const double speed_safe = still ? 1.0 : speed;
-  const double tangential_safe = lifts ? tangential : 1.0;
+  // two divisions by safe denominators every time, then selects: no branch
+  const double per_speed = 1.0 / (still ? 1.0 : speed);
+  const double per_tangential = 1.0 / (lifts ? tangential : 1.0);
   const double speed2 = speed * speed, vn = vx * nx + vy * ny + vz * nz;
-  const double d_speed = vy / speed_safe;
-  // divisions by safe denominators every time, then selects: no branch
-  const double tangential_rate = (vy - vn * ny) / tangential_safe;
+  const double d_speed = vy * per_speed;
+  const double tangential_rate = (vy - vn * ny) * per_tangential;
   const double d_tangential = lifts ? tangential_rate : 0.0;
   // alpha = atan2(-v.n, v_t)
-  const double alpha_rate = (vn * d_tangential - tangential * ny) / (speed_safe * speed_safe);
+  const double alpha_rate = (vn * d_tangential - tangential * ny) * (per_speed * per_speed);
   const double d_alpha = lifts ? alpha_rate : 0.0;
   const double d_reynolds = kReynoldsPerSpeedChord * chord_m * d_speed;
   const double d_cd = per_rad.cd * d_alpha + per_reynolds.cd * d_reynolds;
@@ -85,9 +86,9 @@ inline void force_per_inflow(double vx, double vy, double vz, double nx, double 
   const double drag_rate = still ? 0.0 : q_area * (d_cd * speed + cd * d_speed);
   const double drag = still ? 0.0 : q_area * cd * speed;
   // lift: q (d_cl r + c_l d_r) N + q c_l r dN, r = |v| / v_t, N = |v|^2 n - vn v
-  const double ratio = speed / tangential_safe;
+  const double ratio = speed * per_tangential;
   const double d_ratio =
-      (d_speed * tangential - speed * d_tangential) / (tangential_safe * tangential_safe);
+      (d_speed * tangential - speed * d_tangential) * (per_tangential * per_tangential);
   const double lift_rate = lifts ? q_area * (d_cl * ratio + cl * d_ratio) : 0.0;
   const double lift = lifts ? q_area * cl * ratio : 0.0;
   const double two_vy = 2.0 * vy;
@@ -103,11 +104,76 @@ struct Batch {
   double vx[kBatch], vy[kBatch], vz[kBatch];  // air velocity relative to the element
   double w[kBatch];                           // the wake's inflow there
   double speed2[kBatch], speed[kBatch], vn[kBatch], tangential[kBatch];
-  double alpha[kBatch], reynolds[kBatch], cd[kBatch], cl[kBatch];
+  double alpha[kBatch], reynolds[kBatch];
   double fx[kBatch], fy[kBatch], fz[kBatch];
-  // only for the gradient response: the table's slopes and d force / dw
+  double dfx[kBatch], dfy[kBatch], dfz[kBatch];  // only for the gradient response: d force / dw
+};
+
+// the table lookup's side of a batch, apart from Batch: its address goes to the table, and a
+// Batch whose address had escaped could, to the compiler, alias the element arrays, which
+// stops it vectorising the passes that write to the batch
+struct Coefficients {
+  double alpha[kBatch], reynolds[kBatch], cd[kBatch], cl[kBatch];
+  // only for the gradient response: the table's slopes
   double cd_per_rad[kBatch], cl_per_rad[kBatch], cd_per_reynolds[kBatch], cl_per_reynolds[kBatch];
-  double dfx[kBatch], dfy[kBatch], dfz[kBatch];
+};
+
+// a running sum of forces f at points p and of their torques p x f, in element order, in plain
+// doubles: with Eigen vectors here g++ stored single lanes and reloaded them as pairs, a
+// store-forwarding stall that was the loop's costliest instruction
+class Sums {
+ public:
+  void add(double px, double py, double pz, double fx, double fy, double fz) {
+    f_[0] += fx;
+    f_[1] += fy;
+    f_[2] += fz;
+    t_[0] += py * fz - pz * fy;
+    t_[1] += pz * fx - px * fz;
+    t_[2] += px * fy - py * fx;
+  }
+  Eigen::Vector3d force() const { return Eigen::Vector3d(f_[0], f_[1], f_[2]); }
+  Eigen::Vector3d torque() const { return Eigen::Vector3d(t_[0], t_[1], t_[2]); }
+
+ private:
+  double f_[3] = {0.0, 0.0, 0.0};
+  double t_[3] = {0.0, 0.0, 0.0};
+};
+
+// the same for the gradient's response: d force / dw and d torque / dw weighted by
+// w = g . p_disk / R for g along X (wx) and along Z (wz), and d thrust moment / dg
+class GradientSums {
+ public:
+  void add(double wx, double wz, double fx, double fy, double fz, double tx, double ty, double tz,
+           double dx, double dz) {
+    const double f[3] = {fx, fy, fz}, t[3] = {tx, ty, tz};
+    for (int i = 0; i < 3; ++i) {
+      force_x_[i] += wx * f[i];
+      force_z_[i] += wz * f[i];
+      torque_x_[i] += wx * t[i];
+      torque_z_[i] += wz * t[i];
+    }
+    moment_[0] += fy * dx * wx;
+    moment_[1] += fy * dx * wz;
+    moment_[2] += fy * dz * wx;
+    moment_[3] += fy * dz * wz;
+  }
+  void write(GradientResponse* r) const {
+    for (int i = 0; i < 3; ++i) {
+      r->force_per_gradient(i, 0) = force_x_[i];
+      r->force_per_gradient(i, 2) = force_z_[i];
+      r->torque_per_gradient(i, 0) = torque_x_[i];
+      r->torque_per_gradient(i, 2) = torque_z_[i];
+    }
+    r->thrust_moment_per_gradient(0, 0) = moment_[0];
+    r->thrust_moment_per_gradient(0, 2) = moment_[1];
+    r->thrust_moment_per_gradient(2, 0) = moment_[2];
+    r->thrust_moment_per_gradient(2, 2) = moment_[3];
+  }
+
+ private:
+  double force_x_[3] = {0.0, 0.0, 0.0}, force_z_[3] = {0.0, 0.0, 0.0};
+  double torque_x_[3] = {0.0, 0.0, 0.0}, torque_z_[3] = {0.0, 0.0, 0.0};
+  double moment_[4] = {0.0, 0.0, 0.0, 0.0};  // (0, 0), (0, 2), (2, 0), (2, 2)
 };
 
 }  // namespace
@@ -172,7 +238,13 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
   const double* area = elements.area_m2.data();
   const double* chord = elements.chord_m.data();
 
+  Sums sums;
+  double moment_x = 0.0, moment_z = 0.0;
+  GradientSums gradient;
   Batch b;
+  Coefficients c;
+  const CoefficientTable::SlopeArrays slopes{c.cd_per_rad, c.cl_per_rad, c.cd_per_reynolds,
+                                             c.cl_per_reynolds};
   for (std::size_t start = 0; start < n; start += kBatch) {
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, n - start));
     const std::size_t s = start;
@@ -210,21 +282,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       b.reynolds[k] = kReynoldsPerSpeedChord * speed * chord[s + k];
     }
     // the coefficients: one table lookup each (with the cell's slopes for the response)
-    for (int k = 0; k < m; ++k) {
-      if (response) {
-        const CoefficientTable::Slopes c = coefficients.slopes(b.alpha[k], b.reynolds[k]);
-        b.cd[k] = c.value.cd;
-        b.cl[k] = c.value.cl;
-        b.cd_per_rad[k] = c.per_rad.cd;
-        b.cl_per_rad[k] = c.per_rad.cl;
-        b.cd_per_reynolds[k] = c.per_reynolds.cd;
-        b.cl_per_reynolds[k] = c.per_reynolds.cl;
-      } else {
-        const AeroCoefficients c = coefficients(b.alpha[k], b.reynolds[k]);
-        b.cd[k] = c.cd;
-        b.cl[k] = c.cl;
-      }
-    }
+    std::copy(b.alpha, b.alpha + m, c.alpha);
+    std::copy(b.reynolds, b.reynolds + m, c.reynolds);
+    coefficients.lookup(m, c.alpha, c.reynolds, c.cd, c.cl, response ? &slopes : nullptr);
     // the forces, eqs. 3-4 ((v x n) x v = n |v|^2 - v (v.n), of length |v| |v_t|); an element
     // in still air feels none
     for (int k = 0; k < m; ++k) {
@@ -232,21 +292,21 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       const bool still = speed2 < kStill_m2_s2;
       const bool lifts = (speed2 >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
       const double q_area = kHalfRho * area[s + k];
-      const double drag = still ? 0.0 : q_area * b.cd[k] * speed;
-      const double lift = lifts ? q_area * b.cl[k] * speed2 : 0.0;
+      const double drag = still ? 0.0 : q_area * c.cd[k] * speed;
+      const double lift = lifts ? q_area * c.cl[k] * speed2 : 0.0;
       const double across = lifts ? speed * b.tangential[k] : 1.0;
-      b.fx[k] = lift * ((speed2 * nx[s + k] - vn * b.vx[k]) / across) - drag * b.vx[k];
-      b.fy[k] = lift * ((speed2 * ny[s + k] - vn * b.vy[k]) / across) - drag * b.vy[k];
-      b.fz[k] = lift * ((speed2 * nz[s + k] - vn * b.vz[k]) / across) - drag * b.vz[k];
+      const double lift_per_across = lift / across;  // one division, not three
+      b.fx[k] = lift_per_across * (speed2 * nx[s + k] - vn * b.vx[k]) - drag * b.vx[k];
+      b.fy[k] = lift_per_across * (speed2 * ny[s + k] - vn * b.vy[k]) - drag * b.vy[k];
+      b.fz[k] = lift_per_across * (speed2 * nz[s + k] - vn * b.vz[k]) - drag * b.vz[k];
     }
     // the sums, in element order
     for (int k = 0; k < m; ++k) {
-      const Eigen::Vector3d p(b.px[k], b.py[k], b.pz[k]);
-      const Eigen::Vector3d force(b.fx[k], b.fy[k], b.fz[k]);
-      const Eigen::Vector3d disk_point(p.x() + ax, 0.0, p.z() + az);
-      loads.force_N += force;
-      loads.torque_N_m += p.cross(force);
-      loads.thrust_moment_N_m += force.y() * disk_point;
+      const double px = b.px[k], py = b.py[k], pz = b.pz[k];
+      const double fx = b.fx[k], fy = b.fy[k], fz = b.fz[k];
+      sums.add(px, py, pz, fx, fy, fz);
+      moment_x += fy * (px + ax);  // the thrust's first moment over the disk
+      moment_z += fy * (pz + az);
     }
     if (response) {
       // d force / dw at each element, and w = g . disk_point / R
@@ -255,27 +315,18 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
         const bool still = b.speed2[k] < kStill_m2_s2;
         const bool lifts = (b.speed2[k] >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
         force_per_inflow(b.vx[k], b.vy[k], b.vz[k], nx[s + k], ny[s + k], nz[s + k], speed,
-                         b.tangential[k], still, lifts, b.cd[k], b.cl[k],
-                         AeroCoefficients{b.cd_per_rad[k], b.cl_per_rad[k]},
-                         AeroCoefficients{b.cd_per_reynolds[k], b.cl_per_reynolds[k]},
+                         b.tangential[k], still, lifts, c.cd[k], c.cl[k],
+                         AeroCoefficients{c.cd_per_rad[k], c.cl_per_rad[k]},
+                         AeroCoefficients{c.cd_per_reynolds[k], c.cl_per_reynolds[k]},
                          kHalfRho * area[s + k], chord[s + k], &b.dfx[k], &b.dfy[k], &b.dfz[k]);
       }
-      Eigen::Matrix3d& f_g = response->force_per_gradient;
-      Eigen::Matrix3d& t_g = response->torque_per_gradient;
-      Eigen::Matrix3d& m_g = response->thrust_moment_per_gradient;
       for (int k = 0; k < m; ++k) {
         const double dx = b.px[k] + ax, dz = b.pz[k] + az;  // the disk point
         const double wx = dx / inflow.radius_m, wz = dz / inflow.radius_m;
-        const Eigen::Vector3d d_force(b.dfx[k], b.dfy[k], b.dfz[k]);
-        const Eigen::Vector3d d_torque = Eigen::Vector3d(b.px[k], b.py[k], b.pz[k]).cross(d_force);
-        f_g.col(0) += wx * d_force;
-        f_g.col(2) += wz * d_force;
-        t_g.col(0) += wx * d_torque;
-        t_g.col(2) += wz * d_torque;
-        m_g(0, 0) += b.dfy[k] * dx * wx;
-        m_g(0, 2) += b.dfy[k] * dx * wz;
-        m_g(2, 0) += b.dfy[k] * dz * wx;
-        m_g(2, 2) += b.dfy[k] * dz * wz;
+        const double fx = b.dfx[k], fy = b.dfy[k], fz = b.dfz[k];
+        const double px = b.px[k], py = b.py[k], pz = b.pz[k];
+        const double tx = py * fz - pz * fy, ty = pz * fx - px * fz, tz = px * fy - py * fx;
+        gradient.add(wx, wz, fx, fy, fz, tx, ty, tz, dx, dz);
       }
     }
     if (states) {
@@ -286,11 +337,15 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
         if (b.speed2[k] < kStill_m2_s2) continue;
         e.alpha_rad = b.alpha[k];
         e.reynolds = b.reynolds[k];
-        e.coefficients = AeroCoefficients{b.cd[k], b.cl[k]};
+        e.coefficients = AeroCoefficients{c.cd[k], c.cl[k]};
         e.force_N = Eigen::Vector3d(b.fx[k], b.fy[k], b.fz[k]);
       }
     }
   }
+  loads.force_N = sums.force();
+  loads.torque_N_m = sums.torque();
+  loads.thrust_moment_N_m = Eigen::Vector3d(moment_x, 0.0, moment_z);
+  if (response) gradient.write(response);
   return loads;
 }
 
