@@ -166,7 +166,7 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
   const $ = (id) => slot.querySelector(`#calibrate-${id}`);
   const chart = createCalibrateChart($('chart'));
   const state = { loaded: null, result: null, using: 'standard', running: false };
-  let run = null; // { centers, cancel: Int32Array | null, started_ms } while a fit is under way
+  let run = null; // { centers, started_ms } while a fit is under way
 
   // --- loading --------------------------------------------------------------------------
 
@@ -248,36 +248,28 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
   }
 
   function fail(text) {
-    jobs.discard();
     run = null;
     showRunning(false);
     messages.problem(t('calibrate.failed'), [], text);
   }
 
-  function onMessage(reply) {
-    if (!run) return;
-    if (reply.type === 'progress') {
-      $('progress').value = reply.fraction;
-      if (!run.cancel || Atomics.load(run.cancel, 0) === 0) {
-        $('stage').textContent = t('calibrate.stage', {
-          part: reply.centers,
-          parts: run.centers,
-          tries: reply.evaluations,
-          error: reply.misfit.toPrecision(2),
-        });
-      }
-    } else if (reply.type === 'done') {
-      finished(reply);
-    } else if (reply.type === 'error') {
-      fail(reply.message);
-    }
+  function showProgress(reply) {
+    $('progress').value = reply.fraction;
+    if (jobs.stopping) return; // "stopping" stays until the best model so far arrives
+    $('stage').textContent = t('calibrate.stage', {
+      part: reply.centers,
+      parts: run.centers,
+      tries: reply.evaluations,
+      error: reply.misfit.toPrecision(2),
+    });
   }
 
-  // a worker that dies mid-fit is noticed (worker-lifecycle.mjs) and the panel comes back
+  // a worker that fails or dies mid-fit is noticed (worker-lifecycle.mjs) and the panel comes back
   const jobs = createWorkerLifecycle({
     url: new URL('../../worker/fit-worker.mjs', import.meta.url),
-    onMessage,
-    onDead: fail,
+    onProgress: showProgress,
+    onDone: finished,
+    onFail: fail,
   });
 
   function start() {
@@ -287,31 +279,21 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
       messages.problem(t('calibrate.detailRange', { max: kMaxCenters }));
       return;
     }
-    run = {
-      centers,
-      cancel: globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null,
-      started_ms: performance.now(),
-    };
+    run = { centers, started_ms: performance.now() };
     showRunning(true);
     $('stage').textContent = t('calibrate.starting');
     const { text, csv, designs } = state.loaded;
-    try {
-      jobs.post({ type: 'fit', flights: text, csv, designs, centers, cancel: run.cancel });
-    } catch (err) {
-      fail(messageOf(err));
-    }
+    jobs.start({ type: 'fit', flights: text, csv, designs, centers });
   }
 
   function cancel() {
     if (!run) return;
-    if (run.cancel) {
+    if (jobs.cancel()) {
       // the worker stops at its next try and sends the best model so far
-      Atomics.store(run.cancel, 0, 1);
       $('cancel').disabled = true;
       $('stage').textContent = t('calibrate.stopping');
       return;
     }
-    jobs.discard();
     run = null;
     showRunning(false);
     messages.note(t('calibrate.stopped'));
@@ -321,7 +303,6 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
 
   function finished(result) {
     const seconds = (performance.now() - run.started_ms) / 1000;
-    jobs.idle();
     run = null;
     showRunning(false);
     state.result = { ...result, seconds };

@@ -89,7 +89,7 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
   resultBox.append(resultText, resultUndo);
   slot.append(resultBox);
 
-  let run = null; // { start: design object, cancel: Int32Array | null } while a run is under way
+  let run = null; // { start: design object } while a run is under way
   let compare = null; // { design, before: flight } of the last applied result
 
   function showRunning(on) {
@@ -108,7 +108,6 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
   }
 
   function fail(text) {
-    jobs.discard();
     finish();
     messages.problem(t('optimize.failed', { reason: text }));
   }
@@ -124,7 +123,6 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
 
   function apply(reply) {
     const start = run.start;
-    jobs.idle();
     finish();
     if (history.committed !== start) {
       messages.note(t('optimize.design_changed'));
@@ -152,32 +150,26 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
     highlight(changedFields(start, reply.design));
   }
 
-  function onMessage(reply) {
-    if (!run) return;
-    if (reply.type === 'progress') {
-      bar.value = reply.fraction;
-      if (run.cancel && Atomics.load(run.cancel, 0) !== 0) return;
-      const stage = t(`optimize.stage.${reply.stage}`);
-      label.textContent =
-        reply.time_aloft_s !== undefined
-          ? t('optimize.progress_best', {
-              stage,
-              time: reply.time_aloft_s,
-              height: reply.max_height_m,
-              digits: 2,
-            })
-          : t('optimize.progress_cost', { stage, cost: reply.cost, digits: 3 });
-    } else if (reply.type === 'done') {
-      apply(reply);
-    } else if (reply.type === 'error') {
-      fail(reply.message);
-    }
+  function showProgress(reply) {
+    bar.value = reply.fraction;
+    if (jobs.stopping) return; // "stopping" stays until the best design so far arrives
+    const stage = t(`optimize.stage.${reply.stage}`);
+    label.textContent =
+      reply.time_aloft_s !== undefined
+        ? t('optimize.progress_best', {
+            stage,
+            time: reply.time_aloft_s,
+            height: reply.max_height_m,
+            digits: 2,
+          })
+        : t('optimize.progress_cost', { stage, cost: reply.cost, digits: 3 });
   }
 
   const jobs = createWorkerLifecycle({
     url: new URL('../../worker/optimize-worker.mjs', import.meta.url),
-    onMessage,
-    onDead: fail,
+    onProgress: showProgress,
+    onDone: apply,
+    onFail: fail,
   });
 
   function start() {
@@ -187,39 +179,35 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
       messages.problem(t('optimize.nothing_to_optimize'));
       return;
     }
-    run = {
-      start: design,
-      cancel: globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null,
-    };
+    run = { start: design };
     showRunning(true);
     label.textContent = t('optimize.starting');
+    let aero;
     try {
       // the session's air model, so a learned one (Calibrate) is what the optimiser flies
-      const aero = bamboo ? bamboo.aeroInfo().json : undefined;
-      jobs.post({
-        type: 'optimize',
-        design,
-        aero,
-        goal: goal.value,
-        prefer_height: Number(prefer.value),
-        inflow: inflow(),
-        cancel: run.cancel,
-      });
+      aero = bamboo ? bamboo.aeroInfo().json : undefined;
     } catch (err) {
       fail(messageOf(err));
+      return;
     }
+    jobs.start({
+      type: 'optimize',
+      design,
+      aero,
+      goal: goal.value,
+      prefer_height: Number(prefer.value),
+      inflow: inflow(),
+    });
   }
 
   function cancel() {
     if (!run) return;
-    if (run.cancel) {
+    if (jobs.cancel()) {
       // the core stops at its next report and sends the best design so far
-      Atomics.store(run.cancel, 0, 1);
       cancelButton.disabled = true;
       label.textContent = t('optimize.stopping');
       return;
     }
-    jobs.discard();
     finish();
     messages.note(t('optimize.cancelled'));
   }
