@@ -85,33 +85,38 @@ function panelMarkup() {
       el('span', { id: 'calibrate-stage', 'aria-live': 'polite' }),
       button('cancel', 'calibrate.cancel'),
     ]),
-    el('div', { className: 'calibrate-result', id: 'calibrate-result', hidden: true }, [
-      el('table', { className: 'calibrate-table', id: 'calibrate-summary' }, [
-        el('caption', { 'data-i18n': 'calibrate.tableCaption' }),
-        el('thead', {}, [
-          el('tr', {}, [
-            el('td'),
-            el('th', { scope: 'col', 'data-i18n': 'calibrate.standardAir' }),
-            el('th', { scope: 'col', 'data-i18n': 'calibrate.learnedAir' }),
-          ]),
-        ]),
-        el('tbody'),
-      ]),
-      el('label', {
-        className: 'calibrate-pick',
-        htmlFor: 'calibrate-flight',
-        'data-i18n': 'calibrate.pick',
-      }),
-      el('select', { id: 'calibrate-flight' }),
-      el('canvas', { id: 'calibrate-chart', role: 'img' }),
-      el('fieldset', { className: 'calibrate-model' }, [
-        el('legend', { 'data-i18n': 'calibrate.modelLegend' }),
-        modelChoice('standard', 'calibrate.modelStandard'),
-        modelChoice('learned', 'calibrate.modelLearned'),
-      ]),
-      button('download', 'calibrate.download', { 'data-i18n-title': 'calibrate.downloadTitle' }),
-    ]),
+    resultMarkup(),
   ];
+}
+
+// the result: the comparison table, a flight's chart, the model in use and the download
+function resultMarkup() {
+  return el('div', { className: 'calibrate-result', id: 'calibrate-result', hidden: true }, [
+    el('table', { className: 'calibrate-table', id: 'calibrate-summary' }, [
+      el('caption', { 'data-i18n': 'calibrate.tableCaption' }),
+      el('thead', {}, [
+        el('tr', {}, [
+          el('td'),
+          el('th', { scope: 'col', 'data-i18n': 'calibrate.standardAir' }),
+          el('th', { scope: 'col', 'data-i18n': 'calibrate.learnedAir' }),
+        ]),
+      ]),
+      el('tbody'),
+    ]),
+    el('label', {
+      className: 'calibrate-pick',
+      htmlFor: 'calibrate-flight',
+      'data-i18n': 'calibrate.pick',
+    }),
+    el('select', { id: 'calibrate-flight' }),
+    el('canvas', { id: 'calibrate-chart', role: 'img' }),
+    el('fieldset', { className: 'calibrate-model' }, [
+      el('legend', { 'data-i18n': 'calibrate.modelLegend' }),
+      modelChoice('standard', 'calibrate.modelStandard'),
+      modelChoice('learned', 'calibrate.modelLearned'),
+    ]),
+    button('download', 'calibrate.download', { 'data-i18n-title': 'calibrate.downloadTitle' }),
+  ]);
 }
 
 // root-mean-square difference between simulated and measured values after the first snapshot
@@ -360,51 +365,58 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
     }
   }
 
-  $('example').addEventListener('click', loadExample);
-  $('open').addEventListener('click', () => $('file').click());
-  $('file').addEventListener('change', async (event) => {
-    const files = [...event.target.files];
-    event.target.value = '';
-    if (files.length) await loadPicked(files);
-  });
-  $('start').addEventListener('click', start);
-  $('cancel').addEventListener('click', cancel);
-  $('flight').addEventListener('change', showFlight);
-  for (const radio of slot.querySelectorAll('input[name=calibrate-model]')) {
-    radio.addEventListener('change', () => {
-      if (radio.checked) useModel(radio.value);
+  // every control answers its own events
+  function listen() {
+    $('example').addEventListener('click', loadExample);
+    $('open').addEventListener('click', () => $('file').click());
+    $('file').addEventListener('change', async (event) => {
+      const files = [...event.target.files];
+      event.target.value = '';
+      if (files.length) await loadPicked(files);
     });
-  }
-  $('download').addEventListener('click', () => {
-    download('learned-air.aero.json', state.result.aero + '\n');
-    messages.note(t('app.saved', { file: 'learned-air.aero.json' }));
-  });
+    $('start').addEventListener('click', start);
+    $('cancel').addEventListener('click', cancel);
+    $('flight').addEventListener('change', showFlight);
+    for (const radio of slot.querySelectorAll('input[name=calibrate-model]')) {
+      radio.addEventListener('change', () => {
+        if (radio.checked) useModel(radio.value);
+      });
+    }
+    $('download').addEventListener('click', () => {
+      download('learned-air.aero.json', state.result.aero + '\n');
+      messages.note(t('app.saved', { file: 'learned-air.aero.json' }));
+    });
 
-  $('forget').addEventListener('click', () => useModel('standard'));
+    $('forget').addEventListener('click', () => useModel('standard'));
+  }
+  listen();
 
   // a model learned on an earlier visit is used again until the user goes back to the standard
-  const kept = loadLearnedAero();
-  if (kept) {
-    try {
-      bamboo.setAero(kept);
-      state.using = 'learned';
-      $('kept').hidden = false;
-      onAeroChange();
-    } catch (err) {
-      // a model this version cannot read: the standard model is used; the text stays kept
-      // until the user downloads or forgets it
-      messages.problem(t('designs.aeroBroken', { reason: messageOf(err) }), [
-        { label: t('designs.downloadBroken'), run: () => download('learned-air-model.aero.json', kept) },
-        {
-          label: t('designs.forgetAero'),
-          run: () => {
-            forgetLearnedAero();
-            messages.clear();
+  function restoreKept() {
+    const kept = loadLearnedAero();
+    if (kept) {
+      try {
+        bamboo.setAero(kept);
+        state.using = 'learned';
+        $('kept').hidden = false;
+        onAeroChange();
+      } catch (err) {
+        // a model this version cannot read: the standard model is used; the text stays kept
+        // until the user downloads or forgets it
+        messages.problem(t('designs.aeroBroken', { reason: messageOf(err) }), [
+          { label: t('designs.downloadBroken'), run: () => download('learned-air-model.aero.json', kept) },
+          {
+            label: t('designs.forgetAero'),
+            run: () => {
+              forgetLearnedAero();
+              messages.clear();
+            },
           },
-        },
-      ]);
+        ]);
+      }
     }
   }
+  restoreKept();
 
   onLanguageChange(() => {
     showLoaded();

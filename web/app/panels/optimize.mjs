@@ -18,11 +18,8 @@ import { createWorkerLifecycle } from '../sim/worker-lifecycle.mjs';
 const kBeforeColor = '#8a96a3';
 const kHighlight_ms = 2500;
 
-/// parts: { slot (element), bamboo (may be null), history, commit(design) -> bool, messages,
-/// inflow() -> false for the paper's still air (Materials) }.
-/// Returns { graph(inner) -> a graph that adds the flight from before, running(), start(), cancel(),
-/// worker (its lifecycle, for tests) }.
-export function createOptimize({ slot, bamboo, history, commit, messages, inflow = () => true }) {
+// the button, its settings under a small ▾, the progress and the result line
+function optimizeControls() {
   // the static words are marked with translated() so that a language switch re-fills them
   const button = translated(el('button', { type: 'button', id: 'optimize', className: 'primary' }), {
     text: 'optimize.button',
@@ -74,7 +71,6 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
     text: 'optimize.cancel',
   });
   box.append(bar, label, cancelButton);
-  slot.append(button, advanced, box);
 
   // the result line sits beside the button in the toolbar: it covers neither the graph's
   // legend nor the graph (which keeps its height)
@@ -85,9 +81,19 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
     'aria-label': 'optimize.undo_hint',
     title: 'optimize.undo_hint',
   });
-  resultUndo.addEventListener('click', () => history.undo());
   resultBox.append(resultText, resultUndo);
-  slot.append(resultBox);
+  return { button, prefer, goal, advanced, box, bar, label, cancelButton, resultBox, resultText, resultUndo };
+}
+
+/// parts: { slot (element), bamboo (may be null), history, commit(design) -> bool, messages,
+/// inflow() -> false for the paper's still air (Materials) }.
+/// Returns { graph(inner) -> a graph that adds the flight from before, running(), start(), cancel(),
+/// worker (its lifecycle, for tests) }.
+export function createOptimize({ slot, bamboo, history, commit, messages, inflow = () => true }) {
+  const controls = optimizeControls();
+  const { button, goal, prefer, box, bar, label, cancelButton, resultBox, resultText } = controls;
+  slot.append(button, controls.advanced, box, resultBox);
+  controls.resultUndo.addEventListener('click', () => history.undo());
 
   let run = null; // { start: design object } while a run is under way
   let compare = null; // { design, before: flight } of the last applied result

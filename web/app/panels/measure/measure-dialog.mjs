@@ -31,31 +31,15 @@ function numberField(id, labelKey, value, { min, max, step }) {
   return { input, label };
 }
 
-/// parts: { design() -> the design to attach, onSave({name, design, snapshots}), messages }.
-/// Returns { open(), close(), openFile(file), showFrame(n), save(), state, toClient(p) }
-/// (state: frame is the one asked for, shown the one on screen; state and toClient for tests).
-export function createMeasureDialog({ design, onSave, messages }) {
-  const video = el('video', { className: 'measure-video' });
-  const frames = createVideoFrames(video);
-  const canvas = el('canvas', { id: 'measure-canvas', className: 'measure-canvas', tabIndex: 0 });
-  translated(canvas, { 'aria-label': 'measure.canvas.label' });
-  const picture = createMarkingCanvas(canvas, video);
-  // the video stays in the page (nearly invisible) so the browser presents its frames
-  const state = {
-    frame: 0,
-    shown: -1,
-    count: 0,
-    fileFps: 30,
-    filmedFps: 30,
-    tool: 'low',
-    loaded: false,
-    scale: { low: null, high: null },
-    copter: new Map(),
-    tip: new Map(),
-    rows: [],
-  };
+const kStepButtons = [
+  [-10, '« 10'],
+  [-1, '‹ 1'],
+  [1, '1 ›'],
+  [10, '10 »'],
+];
 
-  // --- the controls -------------------------------------------------------------------------
+// the video's controls: the file, its frame rates, the frame steps (`step(by)` answers them)
+function videoControls(step) {
   const fileInput = el('input', { type: 'file', id: 'measure-file', accept: 'video/*', hidden: true });
   const openButton = translated(el('button', { type: 'button', id: 'measure-open' }), {
     text: 'measure.video.open',
@@ -74,12 +58,6 @@ export function createMeasureDialog({ design, onSave, messages }) {
     step: 'any',
   });
   const fpsNote = el('p', { className: 'control-hint', id: 'measure-fps-note' });
-  const kStepButtons = [
-    [-10, '« 10'],
-    [-1, '‹ 1'],
-    [1, '1 ›'],
-    [10, '10 »'],
-  ];
   const stepButtons = kStepButtons.map(([by, glyph]) => {
     const b = el(
       'button',
@@ -91,6 +69,11 @@ export function createMeasureDialog({ design, onSave, messages }) {
   });
   const frameLabel = el('span', { id: 'measure-frame', className: 'measure-frame' });
   frameLabel.setAttribute('aria-live', 'polite');
+  return { fileInput, openButton, fileName, fileFps, filmedFps, fpsNote, stepButtons, frameLabel };
+}
+
+// the marking tools (`chooseTool(tool)` answers them), the scale, the snapshots and saving
+function markingControls(chooseTool) {
   const toolButtons = kTools.map((tool) => {
     const b = translated(
       el('button', {
@@ -141,6 +124,23 @@ export function createMeasureDialog({ design, onSave, messages }) {
     text: 'measure.close',
   });
 
+  return {
+    toolButtons,
+    lowHeight,
+    highHeight,
+    toolHint,
+    snapButton,
+    readout,
+    table,
+    nameInput,
+    designNote,
+    saveButton,
+    closeButton,
+  };
+}
+
+// the controls laid out in the dialog: the picture and its steps on the left, the rest beside it
+function dialogLayout(c, canvas, video) {
   const dialog = el('dialog', { id: 'measure-dialog', className: 'measure-dialog' });
   dialog.setAttribute('aria-labelledby', 'measure-dialog-title');
   const labelled = ({ label, input }) => {
@@ -150,7 +150,7 @@ export function createMeasureDialog({ design, onSave, messages }) {
   dialog.append(el('div', { className: 'measure-head' }, ''), el('div', { className: 'measure-body' }));
   dialog.firstChild.append(
     translated(el('h2', { id: 'measure-dialog-title' }), { text: 'measure.dialog.title' }),
-    closeButton,
+    c.closeButton,
   );
   const body = dialog.lastChild;
   const left = el('div', { className: 'measure-picture' });
@@ -162,29 +162,64 @@ export function createMeasureDialog({ design, onSave, messages }) {
     video,
     el('div', { className: 'button-row measure-steps' }),
   );
-  left.firstChild.append(openButton, fileInput, fileName);
-  left.lastChild.append(stepButtons[0], stepButtons[1], frameLabel, stepButtons[2], stepButtons[3]);
+  left.firstChild.append(c.openButton, c.fileInput, c.fileName);
+  left.lastChild.append(c.stepButtons[0], c.stepButtons[1], c.frameLabel, c.stepButtons[2], c.stepButtons[3]);
   right.append(
     el('div', { className: 'measure-rates' }),
-    fpsNote,
+    c.fpsNote,
     el('div', { className: 'measure-tools', role: 'group' }),
-    toolHint,
+    c.toolHint,
     el('div', { className: 'measure-rates' }),
     el('div', { className: 'button-row' }),
-    readout,
-    table,
+    c.readout,
+    c.table,
     el('label', { className: 'text-field' }),
-    designNote,
+    c.designNote,
     el('div', { className: 'button-row' }),
   );
   const [rates, , tools, , heights, snapRow, , , nameRow, , saveRow] = right.children;
-  rates.append(labelled(fileFps), labelled(filmedFps));
+  rates.append(labelled(c.fileFps), labelled(c.filmedFps));
   translated(tools, { 'aria-label': 'measure.tool.group' });
-  tools.append(...toolButtons);
-  heights.append(labelled(lowHeight), labelled(highHeight));
-  snapRow.append(snapButton);
-  nameRow.append(translated(el('span', {}), { text: 'measure.flightName' }), nameInput);
-  saveRow.append(saveButton);
+  tools.append(...c.toolButtons);
+  heights.append(labelled(c.lowHeight), labelled(c.highHeight));
+  snapRow.append(c.snapButton);
+  nameRow.append(translated(el('span', {}), { text: 'measure.flightName' }), c.nameInput);
+  saveRow.append(c.saveButton);
+  return dialog;
+}
+
+/// parts: { design() -> the design to attach, onSave({name, design, snapshots}), messages }.
+/// Returns { open(), close(), openFile(file), showFrame(n), save(), state, toClient(p) }
+/// (state: frame is the one asked for, shown the one on screen; state and toClient for tests).
+export function createMeasureDialog({ design, onSave, messages }) {
+  const video = el('video', { className: 'measure-video' });
+  const frames = createVideoFrames(video);
+  const canvas = el('canvas', { id: 'measure-canvas', className: 'measure-canvas', tabIndex: 0 });
+  translated(canvas, { 'aria-label': 'measure.canvas.label' });
+  const picture = createMarkingCanvas(canvas, video);
+  // the video stays in the page (nearly invisible) so the browser presents its frames
+  const state = {
+    frame: 0,
+    shown: -1,
+    count: 0,
+    fileFps: 30,
+    filmedFps: 30,
+    tool: 'low',
+    loaded: false,
+    scale: { low: null, high: null },
+    copter: new Map(),
+    tip: new Map(),
+    rows: [],
+  };
+
+  const controls = {
+    ...videoControls((by) => step(by)),
+    ...markingControls((tool) => chooseTool(tool)),
+  };
+  const { fileInput, openButton, fileName, fileFps, filmedFps, fpsNote, stepButtons, frameLabel } = controls;
+  const { toolButtons, lowHeight, highHeight, toolHint, snapButton, readout, table, nameInput } = controls;
+  const { designNote, saveButton, closeButton } = controls;
+  const dialog = dialogLayout(controls, canvas, video);
   document.body.append(dialog);
 
   // --- state to screen ------------------------------------------------------------------------
@@ -378,26 +413,30 @@ export function createMeasureDialog({ design, onSave, messages }) {
     return true;
   }
 
-  openButton.addEventListener('click', () => fileInput.click());
-  fileInput.addEventListener('change', () => {
-    const file = fileInput.files[0];
-    fileInput.value = '';
-    if (file) openFile(file);
-  });
-  for (const field of [fileFps, filmedFps]) field.input.addEventListener('change', readRates);
-  for (const field of [lowHeight, highHeight]) field.input.addEventListener('change', readHeights);
-  canvas.addEventListener('click', mark);
-  dialog.addEventListener('keydown', (event) => {
-    if (!(event.key in kSteps) || event.target.matches('input')) return;
-    event.preventDefault();
-    step(kSteps[event.key]);
-  });
-  snapButton.addEventListener('click', addSnapshot);
-  saveButton.addEventListener('click', save);
-  closeButton.addEventListener('click', () => dialog.close());
-  new ResizeObserver(() => {
-    if (dialog.open) redraw();
-  }).observe(canvas);
+  // every control answers its own events
+  function listen() {
+    openButton.addEventListener('click', () => fileInput.click());
+    fileInput.addEventListener('change', () => {
+      const file = fileInput.files[0];
+      fileInput.value = '';
+      if (file) openFile(file);
+    });
+    for (const field of [fileFps, filmedFps]) field.input.addEventListener('change', readRates);
+    for (const field of [lowHeight, highHeight]) field.input.addEventListener('change', readHeights);
+    canvas.addEventListener('click', mark);
+    dialog.addEventListener('keydown', (event) => {
+      if (!(event.key in kSteps) || event.target.matches('input')) return;
+      event.preventDefault();
+      step(kSteps[event.key]);
+    });
+    snapButton.addEventListener('click', addSnapshot);
+    saveButton.addEventListener('click', save);
+    closeButton.addEventListener('click', () => dialog.close());
+    new ResizeObserver(() => {
+      if (dialog.open) redraw();
+    }).observe(canvas);
+  }
+  listen();
   // the step buttons' names have plural forms, which translated() does not know
   const nameSteps = () =>
     stepButtons.forEach((b, i) => {
