@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bamboo/error.h"
+#include "bamboo/flight_summary.h"
 #include "bamboo/io.h"
 #include "bamboo/optimize.h"
 #include "command.h"

@@ -2,19 +2,12 @@
 #include "inputs.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "bamboo/error.h"
 #include "bamboo/io.h"
 
 namespace bamboo::cli {
 namespace {
-
-std::string format_number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
 
 // the reader names the field; the command adds the file
 template <typename Read>

@@ -10,4 +10,4 @@ target_compile_definitions(bamboo_tests PRIVATE
   BAMBOO_CLI_PATH="$<TARGET_FILE:bamboo>")
 add_dependencies(bamboo_tests bamboo)
 gtest_discover_tests(bamboo_tests DISCOVERY_TIMEOUT 60)
-target_include_directories(bamboo_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)  # internal headers (optimize/nlopt_handle.h)
+target_include_directories(bamboo_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)  # internal headers (numerics/nlopt_handle.h)

@@ -1,7 +1,7 @@
 // The flight goal of the optimiser (core/src/optimize/flight_goal.cpp): the examples that fail
 // become aligned copters that stay up, the good examples fly no worse, accepted costs never
 // rise, the slider's two ends pull the right way, bad settings are named, and no exception
-// crosses NLopt (optimize/nlopt_handle.h).
+// crosses NLopt (numerics/nlopt_handle.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include "bamboo/error.h"
 #include "bamboo/io.h"
 #include "bamboo/optimize.h"
-#include "optimize/nlopt_handle.h"
+#include "numerics/nlopt_handle.h"
 
 namespace bamboo {
 namespace {

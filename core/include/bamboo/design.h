@@ -14,11 +14,9 @@
 #include <string>
 #include <vector>
 
-namespace bamboo {
+#include "bamboo/units.h"
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
-constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+namespace bamboo {
 
 /// The stick: a solid wooden cylinder along +Y from the origin.
 struct Stick {

@@ -170,16 +170,6 @@ struct StageRecord {
   bool changed = false;  // the stage changed the design
 };
 
-/// Summary of one simulated flight (paper 3, the red X).
-struct FlightSummary {
-  double flight_time_s = 0.0;
-  double max_height_m = 0.0;
-  bool failed = false;
-  double failure_time_s = -1.0;
-};
-
-FlightSummary summarize(const Flight& flight);
-
 /// One flight as the flight goal sees it.
 struct FlightOutcome {
   double time_aloft_s = 0.0;  // launch to touchdown (or the time limit)

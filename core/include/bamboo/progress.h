@@ -18,6 +18,18 @@ struct Progress {
   double max_height_m = 0.0;
 };
 
+/// A stage's report; `fraction` as the caller estimates it.
+inline Progress stage_progress(const std::string& stage, int iteration, int evaluations,
+                               double cost, double fraction) {
+  Progress p;
+  p.stage = stage;
+  p.iteration = iteration;
+  p.evaluations = evaluations;
+  p.cost = cost;
+  p.fraction = fraction;
+  return p;
+}
+
 /// Receives progress; returning false asks the work to stop and return its best so far.
 class ProgressSink {
  public:

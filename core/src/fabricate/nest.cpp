@@ -16,13 +16,13 @@
 
 #include "bamboo/design.h"
 #include "bamboo/error.h"
+#include "bamboo/units.h"
 #include "fabricate/parts.h"
 
 namespace bamboo {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSlideStart_mm = 16.0;
 constexpr double kSlideEnd_mm = 0.25;
 
@@ -169,7 +169,7 @@ std::vector<Shape> shapes_of(const std::vector<Eigen::Vector2d>& outline, int ro
   std::vector<Shape> shapes;
   for (int k = 0; k < rotations; ++k) {
     const double deg = 360.0 * k / rotations;
-    const double c = std::cos(deg * kPi / 180.0), s = std::sin(deg * kPi / 180.0);
+    const double c = std::cos(deg_to_rad(deg)), s = std::sin(deg_to_rad(deg));
     Shape shape{deg, {}, 0.0, 0.0, Eigen::Vector2d::Zero()};
     for (const auto& p : outline)
       shape.outline.emplace_back(c * p.x() - s * p.y(), s * p.x() + c * p.y());

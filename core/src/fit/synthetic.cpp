@@ -1,6 +1,7 @@
-// Synthetic recorded flights (data/flights/README.md): each planned launch is simulated with a
-// reference coefficient model and sampled at three moments, as the paper's cameras would
-// (paper 5.2), with Gaussian measurement noise of a stated size added to every value:
+// Synthetic recorded flights (data/flights/README.md): each planned launch (the plan is read
+// by io/plan_io.cpp) is simulated with a reference coefficient model and sampled at three
+// moments, as the paper's cameras would (paper 5.2), with Gaussian measurement noise of a
+// stated size added to every value:
 //   h_rec = h(t) + N(0, sigma_h^2),  v_rec = v(t) + N(0, sigma_v^2 I),  w_rec = w(t) + N(0,
 //   sigma_w^2 I)
 // Snapshot times fall on the 30 fps side camera's frames. Without given times: t1 = release,
@@ -12,28 +13,10 @@
 
 #include "bamboo/error.h"
 #include "bamboo/fit.h"
-#include "bamboo/io.h"
-#include "io/json_read.h"
 
 namespace bamboo {
 namespace {
 
-using json_read::check_header;
-using json_read::field;
-using json_read::format_number;
-using json_read::Json;
-using json_read::number;
-using json_read::number_member;
-using json_read::optional_number;
-using json_read::text_member;
-using json_read::type_name;
-
-// object[key]; `path` is the object's own path
-const Json& member(const Json& object, const std::string& key, const std::string& path) {
-  return json_read::member(object, key, field(path, key));
-}
-
-constexpr const char* kPlanFormat = "bamboo-copter-synthetic-plan";
 constexpr double kAloftShare = 0.8;  // t3 before this share of the time aloft
 constexpr double kMaxLastSnapshot_s = 2.5;
 // recorded values are rounded far below the noise, like numbers read off a video
@@ -67,30 +50,6 @@ class Gaussian {
   bool has_spare_ = false;
 };
 
-Design read_plan_design(const Json& value, const std::string& path, const DesignResolver& resolve,
-                        std::string& design_path) {
-  std::string text;
-  if (value.is_string()) {
-    design_path = value.get<std::string>();
-    try {
-      text = resolve(design_path);
-    } catch (const InputError& e) {
-      throw InputError(path + ": " + e.what());
-    }
-  } else if (value.is_object()) {
-    text = value.dump();
-  } else {
-    throw InputError(path + ": expected a path or an embedded design, got " + type_name(value));
-  }
-  try {
-    Design design = read_design_json(text);
-    validate_design(design);
-    return design;
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
-}
-
 // the reference flight's snapshot times, on camera frames
 std::vector<double> automatic_times(const SyntheticPlan& plan, const SyntheticFlightPlan& f,
                                     const FlightModel& model, const CoefficientTable& table,
@@ -114,81 +73,6 @@ std::vector<double> automatic_times(const SyntheticPlan& plan, const SyntheticFl
 }
 
 }  // namespace
-
-SyntheticPlan read_synthetic_plan_json(const std::string& text, const DesignResolver& resolve) {
-  const Json root = json_read::parse(text);
-  check_header(root, kPlanFormat, "plan");
-  SyntheticPlan plan;
-  plan.name = text_member(root, "name", "", "synthetic flights");
-
-  const Json& aero = member(root, "reference_aero", "");
-  try {
-    if (aero.is_string()) {
-      plan.reference_aero_path = aero.get<std::string>();
-      plan.reference = read_aero_json(resolve(plan.reference_aero_path));
-    } else {
-      plan.reference = read_aero_json(aero.dump());
-    }
-  } catch (const InputError& e) {
-    throw InputError(std::string("reference_aero: ") + e.what());
-  }
-
-  if (root.contains("noise")) {
-    const Json& noise = root["noise"];
-    if (!noise.is_object())
-      throw InputError("noise: expected an object, got " + std::string(type_name(noise)));
-    plan.noise.given = true;
-    plan.noise.height_m = number_member(noise, "height_m", "noise", 0.0, 10.0);
-    plan.noise.velocity_m_s = number_member(noise, "velocity_m_s", "noise", 0.0, 10.0);
-    plan.noise.omega_rad_s = number_member(noise, "omega_rad_s", "noise", 0.0, 100.0);
-  }
-  plan.seed = static_cast<std::uint64_t>(optional_number(root, "seed", "", 0.0, 9.0e15, 1.0));
-  plan.frame_interval_s =
-      optional_number(root, "frame_interval_s", "", 1e-4, 1.0, plan.frame_interval_s);
-
-  const Json& flights = member(root, "flights", "");
-  if (!flights.is_array() || flights.empty())
-    throw InputError("flights: expected a non-empty array");
-  if (flights.size() > static_cast<std::size_t>(kMaxFlights))
-    throw InputError("flights: more than 1000");
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    const std::string path = "flights[" + std::to_string(i) + "]";
-    const Json& value = flights[i];
-    if (!value.is_object())
-      throw InputError(path + ": expected an object, got " + type_name(value));
-    SyntheticFlightPlan f;
-    f.name = text_member(value, "name", path, "flight " + std::to_string(i + 1));
-    const std::string role = text_member(value, "role", path, "training");
-    if (role != "training" && role != "validation") {
-      throw InputError(path + ".role: expected \"training\" or \"validation\", got \"" + role +
-                       "\"");
-    }
-    f.role = role == "training" ? FlightRole::Training : FlightRole::Validation;
-    f.design =
-        read_plan_design(member(value, "design", path), path + ".design", resolve, f.design_path);
-    f.spin_rad_s = optional_number(value, "spin_rad_s", path, 1.0, 1000.0, f.spin_rad_s);
-    f.tilt_rad =
-        deg_to_rad(optional_number(value, "tilt_deg", path, 0.0, 30.0, rad_to_deg(f.tilt_rad)));
-    f.height_m = optional_number(value, "height_m", path, 0.1, 10.0, f.height_m);
-    f.up_velocity_m_s =
-        optional_number(value, "up_velocity_m_s", path, -10.0, 10.0, f.up_velocity_m_s);
-    if (value.contains("times_s")) {
-      const Json& times = value["times_s"];
-      if (!times.is_array() || times.size() < 2)
-        throw InputError(path + ".times_s: expected at least 2 times");
-      for (std::size_t k = 0; k < times.size(); ++k) {
-        f.times_s.push_back(
-            number(times[k], path + ".times_s[" + std::to_string(k) + "]", 0.0, kMaxFlightSpan_s));
-        if (k > 0 && f.times_s[k] <= f.times_s[k - 1]) {
-          throw InputError(path + ".times_s[" + std::to_string(k) +
-                           "]: not after the previous time");
-        }
-      }
-    }
-    plan.flights.push_back(std::move(f));
-  }
-  return plan;
-}
 
 FlightSet synthesize_flights(const SyntheticPlan& plan, const ReplaySettings& settings) {
   const CoefficientTable table(plan.reference);

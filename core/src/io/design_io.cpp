@@ -18,7 +18,6 @@
 namespace bamboo {
 namespace {
 
-using json_read::format_number;
 using json_read::Json;
 using json_read::member;
 using json_read::object_member;

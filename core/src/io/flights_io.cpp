@@ -20,17 +20,12 @@ namespace {
 using json_read::check_header;
 using json_read::check_range;
 using json_read::field;
-using json_read::format_number;
 using json_read::Json;
 using json_read::number;
 using json_read::number_member;
+using json_read::required_member;
 using json_read::text_member;
 using json_read::type_name;
-
-// object[key]; `path` is the object's own path
-const Json& member(const Json& object, const std::string& key, const std::string& path) {
-  return json_read::member(object, key, field(path, key));
-}
 
 constexpr const char* kFormat = "bamboo-copter-flights";
 constexpr int kVersion = 1;
@@ -133,9 +128,9 @@ FlightSnapshot read_snapshot(const Json& value, const std::string& path) {
   FlightSnapshot s;
   s.t_s = number_member(value, "t_s", path, -kMaxTime_s, kMaxTime_s);
   s.height_m = number_member(value, "height_m", path, 0.0, kMaxHeight_m);
-  read_vector(member(value, "velocity_m_s", path), path + ".velocity_m_s", kMaxSpeed_m_s,
+  read_vector(required_member(value, "velocity_m_s", path), path + ".velocity_m_s", kMaxSpeed_m_s,
               s.velocity_m_s, s.velocity_known);
-  read_vector(member(value, "omega_rad_s", path), path + ".omega_rad_s", kMaxOmega_rad_s,
+  read_vector(required_member(value, "omega_rad_s", path), path + ".omega_rad_s", kMaxOmega_rad_s,
               s.omega_rad_s, s.omega_known);
   return s;
 }
@@ -147,7 +142,7 @@ RecordedFlight read_flight(const Json& value, const std::string& path, DesignCac
   flight.name = text_member(value, "name", path, "flight " + std::to_string(index + 1));
   flight.role = parse_role(text_member(value, "role", path, "training"), path + ".role");
 
-  const Json& design = member(value, "design", path);
+  const Json& design = required_member(value, "design", path);
   if (design.is_string()) {
     flight.design_path = design.get<std::string>();
     flight.design = designs.by_path(flight.design_path, path + ".design");
@@ -158,7 +153,7 @@ RecordedFlight read_flight(const Json& value, const std::string& path, DesignCac
                      type_name(design));
   }
 
-  const Json& snapshots = member(value, "snapshots", path);
+  const Json& snapshots = required_member(value, "snapshots", path);
   if (!snapshots.is_array())
     throw InputError(path + ".snapshots: expected an array, got " + type_name(snapshots));
   if (snapshots.size() > static_cast<std::size_t>(kMaxSnapshots)) {
@@ -365,6 +360,42 @@ std::string write_flights_json(const FlightSet& set) {
   return out.str();
 }
 
+namespace {
+
+// the header line: column name -> index; the columns every file needs are there
+std::map<std::string, int> csv_columns(const std::vector<std::string>& cells,
+                                       const std::string& where) {
+  std::map<std::string, int> column;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (column.count(cells[i])) throw InputError(where + ": column " + cells[i] + " appears twice");
+    column[cells[i]] = static_cast<int>(i);
+  }
+  if (cells.size() == 1 && cells[0].find(';') != std::string::npos) {
+    throw InputError(where +
+                     ": the columns are separated by ';'; save the file as CSV with commas");
+  }
+  for (const char* required : {"flight", "design", "t_s", "height_m"}) {
+    if (!column.count(required))
+      throw InputError(where + ": missing column " + std::string(required));
+  }
+  return column;
+}
+
+// a flight's first row: its role and design
+RecordedFlight csv_flight(const std::string& name, const std::string& role_text,
+                          const std::string& design_path, DesignCache& designs,
+                          const std::string& where) {
+  RecordedFlight flight;
+  flight.name = name;
+  flight.role = parse_role(role_text, where + ", column role");
+  if (design_path.empty()) throw InputError(where + ", column design: empty");
+  flight.design_path = design_path;
+  flight.design = designs.by_path(design_path, where + ", column design");
+  return flight;
+}
+
+}  // namespace
+
 FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolve) {
   if (text.size() > kMaxFileBytes) throw InputError("file: larger than 1 MiB");
   text_check::check_utf8_text(text);
@@ -388,19 +419,7 @@ FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolv
 
     if (header.empty()) {
       header = cells;
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (column.count(cells[i]))
-          throw InputError(where + ": column " + cells[i] + " appears twice");
-        column[cells[i]] = static_cast<int>(i);
-      }
-      if (cells.size() == 1 && cells[0].find(';') != std::string::npos) {
-        throw InputError(where +
-                         ": the columns are separated by ';'; save the file as CSV with commas");
-      }
-      for (const char* required : {"flight", "design", "t_s", "height_m"}) {
-        if (!column.count(required))
-          throw InputError(where + ": missing column " + std::string(required));
-      }
+      column = csv_columns(cells, where);
       continue;
     }
     if (cells.size() > header.size()) {
@@ -433,14 +452,8 @@ FlightSet read_flights_csv(const std::string& text, const DesignResolver& resolv
     if (found == flight_index.end()) {
       if (set.flights.size() >= static_cast<std::size_t>(kMaxFlights))
         throw InputError(where + ": more than 1000 flights");
-      RecordedFlight flight;
-      flight.name = name;
-      flight.role = parse_role(role_text, where + ", column role");
-      if (design_path.empty()) throw InputError(where + ", column design: empty");
-      flight.design_path = design_path;
-      flight.design = designs.by_path(design_path, where + ", column design");
       found = flight_index.emplace(name, set.flights.size()).first;
-      set.flights.push_back(std::move(flight));
+      set.flights.push_back(csv_flight(name, role_text, design_path, designs, where));
     }
     RecordedFlight& flight = set.flights[found->second];
     if (!design_path.empty() && design_path != flight.design_path) {

@@ -46,12 +46,6 @@ void check_nesting(const std::string& text) {
 
 }  // namespace
 
-std::string format_number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
-
 const char* type_name(const Json& value) {
   return value.is_number() ? "number" : value.type_name();
 }
@@ -101,6 +95,10 @@ const Json& member(const Json& object, const std::string& key, const std::string
   const auto it = object.find(key);
   if (it == object.end()) throw InputError(path + ": missing");
   return *it;
+}
+
+const Json& required_member(const Json& object, const std::string& key, const std::string& path) {
+  return member(object, key, field(path, key));
 }
 
 const Json& object_member(const Json& object, const std::string& key, const std::string& path) {

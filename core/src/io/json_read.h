@@ -9,9 +9,6 @@ namespace bamboo::json_read {
 
 using Json = nlohmann::ordered_json;
 
-/// "%.10g": numbers as they appear in error messages.
-std::string format_number(double x);
-
 /// "number" for any numeric kind, else nlohmann's type name ("string", "null", ...).
 const char* type_name(const Json& value);
 
@@ -25,6 +22,10 @@ Json parse(const std::string& text);
 
 /// object[key], or InputError "path: missing".
 const Json& member(const Json& object, const std::string& key, const std::string& path);
+
+/// object[key], or InputError "path.key: missing"; `path` is the object's own path, like the
+/// field readers below.
+const Json& required_member(const Json& object, const std::string& key, const std::string& path);
 
 /// object[key] that must be an object.
 const Json& object_member(const Json& object, const std::string& key, const std::string& path);

@@ -23,12 +23,12 @@ void validate(const SimulationSettings& s) {
   check("sample_interval_s", s.sample_interval_s, {limits.sample_interval_s.min, s.duration_s});
   check("valid_spin_fraction", s.valid_spin_fraction, limits.valid_spin_fraction);
   if (s.duration_s / s.dt_s > limits.max_steps) {
-    throw InputError("dt_s: too small for duration_s, at most " +
-                     json_read::format_number(limits.max_steps) + " steps");
+    throw InputError("dt_s: too small for duration_s, at most " + format_number(limits.max_steps) +
+                     " steps");
   }
   if (s.duration_s / s.sample_interval_s > limits.max_samples) {
     throw InputError("sample_interval_s: too small for duration_s, at most " +
-                     json_read::format_number(limits.max_samples) + " samples");
+                     format_number(limits.max_samples) + " samples");
   }
 }
 

@@ -3,7 +3,6 @@
 // fields (millimetres, degrees) because that is what a user sees and edits.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "bamboo/design.h"
@@ -12,16 +11,13 @@
 namespace bamboo {
 namespace {
 
-std::string format_number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
+constexpr int kMessageDigits = 6;  // lengths and angles as the user drew them
 
 // finite and > 0; `value` is already in the file's unit
 void check_positive(const std::string& path, double value) {
   if (!std::isfinite(value)) throw InputError(path + ": not a finite number");
-  if (value <= 0.0) throw InputError(path + ": must be positive, got " + format_number(value));
+  if (value <= 0.0)
+    throw InputError(path + ": must be positive, got " + format_number(value, kMessageDigits));
 }
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -122,7 +118,7 @@ void check_reaches_stick(const Wing& wing, double stick_radius_m, const std::str
     nearest = std::min(nearest, near_m);
     farthest = std::max(farthest, far_m);
   }
-  const std::string radius_text = format_number(stick_radius_m * 1000.0) + " mm";
+  const std::string radius_text = format_number(stick_radius_m * 1000.0, kMessageDigits) + " mm";
   if (farthest < radius) {
     throw InputError(path + ": lies inside the stick (radius " + radius_text + ")");
   }
@@ -133,7 +129,7 @@ void check_reaches_stick(const Wing& wing, double stick_radius_m, const std::str
                      radius_text + ")");
   }
   throw InputError(path + ": does not reach the stick: nearest point is " +
-                   format_number(nearest * wing.scale * 1000.0) +
+                   format_number(nearest * wing.scale * 1000.0, kMessageDigits) +
                    " mm from the stick axis, stick radius " + radius_text);
 }
 
@@ -179,8 +175,8 @@ void validate_design(const Design& design) {
   if (!std::isfinite(h_mm)) throw InputError("wing_height_mm: not a finite number");
   if (h_mm <= 0.0 || design.wing_height_m > design.stick.length_m) {
     throw InputError("wing_height_mm: must be on the stick, above 0 and at most stick.length_mm " +
-                     format_number(design.stick.length_m * 1000.0) + ", got " +
-                     format_number(h_mm));
+                     format_number(design.stick.length_m * 1000.0, kMessageDigits) + ", got " +
+                     format_number(h_mm, kMessageDigits));
   }
 
   for (std::size_t j = 0; j < design.wings.size(); ++j) {
@@ -196,7 +192,7 @@ void validate_design(const Design& design) {
       throw InputError(path + ".mounting_angle_deg: not a finite number");
     if (std::abs(theta_deg) >= 90.0) {
       throw InputError(path + ".mounting_angle_deg: must be between -90 and 90, got " +
-                       format_number(theta_deg));
+                       format_number(theta_deg, kMessageDigits));
     }
     check_outline(wing, 0.5 * design.stick.diameter_m, path + ".outline_mm");
   }

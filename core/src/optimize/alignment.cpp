@@ -22,7 +22,7 @@
 #include <utility>
 
 #include "bamboo/optimize.h"
-#include "optimize/nlopt_handle.h"
+#include "numerics/nlopt_handle.h"
 
 namespace bamboo {
 namespace {
@@ -69,14 +69,10 @@ double translation_objective(TranslationProblem& p, const double* x) {
   ++r.evaluations;
   r.costs.push_back(p.best_cost);
   if (r.evaluations % kReportEvery == 0) {
-    Progress progress;
-    progress.stage = r.stage;
-    progress.iteration = r.evaluations;
-    progress.evaluations = r.evaluations;
-    progress.cost = p.best_cost;
-    progress.fraction =
+    const double fraction =
         std::min(1.0, r.evaluations / double(p.settings->translational_max_evaluations));
-    if (!p.progress->report(progress)) {
+    if (!p.progress->report(
+            stage_progress(r.stage, r.evaluations, r.evaluations, p.best_cost, fraction))) {
       p.cancelled = true;
       p.opt->stop();
     }
@@ -212,13 +208,9 @@ Design align_angular(const Design& design, const OptimizeSettings& settings, Pro
     layer = std::move(next);
     ++layer_index;
 
-    Progress p;
-    p.stage = record.stage;
-    p.iteration = layer_index;
-    p.evaluations = record.evaluations;
-    p.cost = best_angle;
-    p.fraction = std::min(1.0, record.evaluations / double(settings.angular_max_nodes));
-    if (!progress.report(p)) {
+    const double fraction = std::min(1.0, record.evaluations / double(settings.angular_max_nodes));
+    if (!progress.report(
+            stage_progress(record.stage, layer_index, record.evaluations, best_angle, fraction))) {
       if (cancelled) *cancelled = true;
       break;
     }

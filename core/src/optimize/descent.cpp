@@ -93,13 +93,8 @@ Design optimize_quality(const Design& design, const Design& original, const Coef
   search.cost = [&](const std::vector<double>& u) { return Evaluated{problem.cost(u)}; };
   search.feasible = [&](const std::vector<double>& u) { return problem.feasible(u); };
   search.report = [&](int iteration, int evaluations, double cost) {
-    Progress p;
-    p.stage = record.stage;
-    p.iteration = iteration;
-    p.evaluations = evaluations;
-    p.cost = cost;
-    p.fraction = iteration / double(settings.descent_max_iterations);
-    return progress.report(p);
+    return progress.report(stage_progress(record.stage, iteration, evaluations, cost,
+                                          iteration / double(settings.descent_max_iterations)));
   };
   SearchLimits limits;
   limits.max_iterations = settings.descent_max_iterations;

@@ -251,12 +251,9 @@ SearchOutcome search_flight(const FlightProblem& problem, const std::vector<doub
   search.cost = [&](const std::vector<double>& x) { return problem.evaluate(x); };
   search.feasible = [&](const std::vector<double>& x) { return problem.feasible(x); };
   search.report = [&](int iteration, int evaluations, double cost) {
-    Progress p;
-    p.stage = stage;
-    p.iteration = iteration;
-    p.evaluations = flights_before + evaluations;
-    p.cost = cost;
-    p.fraction = std::min(1.0, p.evaluations / double(budget));
+    const int flown = flights_before + evaluations;
+    Progress p =
+        stage_progress(stage, iteration, flown, cost, std::min(1.0, flown / double(budget)));
     p.has_flight = true;
     p.time_aloft_s = problem.best_flight().time_aloft_s;  // the best accepted flight so far
     p.max_height_m = problem.best_flight().max_height_m;

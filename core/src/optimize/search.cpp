@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "optimize/nlopt_handle.h"
+#include "numerics/nlopt_handle.h"
 
 namespace bamboo {
 namespace {

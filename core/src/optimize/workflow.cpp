@@ -48,15 +48,6 @@ int evaluations_of(const std::vector<StageRecord>& stages) {
 
 }  // namespace
 
-FlightSummary summarize(const Flight& flight) {
-  FlightSummary s;
-  s.flight_time_s = flight.flight_time_s;
-  s.max_height_m = flight.max_height_m;
-  s.failed = flight.failed;
-  s.failure_time_s = flight.failure_time_s;
-  return s;
-}
-
 OptimizeResult optimize_design(const Design& design, const CoefficientTable& table,
                                const OptimizeSettings& settings, ProgressSink* progress) {
   validate_design(design);
@@ -101,12 +92,8 @@ OptimizeResult optimize_design(const Design& design, const CoefficientTable& tab
 
   // the final check: the user's launch (the file's, else the paper's) for both designs
   if (!result.cancelled) {
-    Progress p;
-    p.stage = "flight check";
-    p.evaluations = evaluations_of(result.stages);
-    p.cost = result.after.total;
-    p.fraction = kQualityEnd;
-    result.cancelled = !sink.report(p);
+    result.cancelled = !sink.report(stage_progress("flight check", 0, evaluations_of(result.stages),
+                                                   result.after.total, kQualityEnd));
   }
   const Launch launch = launch_of(design);
   result.flight_before = simulate(make_flight_model(design, settings.elements_per_wing), table,
