@@ -49,7 +49,7 @@ std::string sheet_svg(const NestSettings& s, std::size_t sheet, std::size_t shee
     Eigen::Vector2d anchor =
         piece.label.fits ? Eigen::Vector2d(piece.label.x, piece.label.y_center - 0.35 * font)
                          : Eigen::Vector2d(fab::extent_of(piece.outline_mm).x_min + 1.0, 0.0);
-    const double rad = p.rotation_deg * 3.14159265358979323846 / 180.0;
+    const double rad = deg_to_rad(p.rotation_deg);
     const Eigen::Vector2d at(
         std::cos(rad) * anchor.x() - std::sin(rad) * anchor.y() + p.offset_mm.x(),
         std::sin(rad) * anchor.x() + std::cos(rad) * anchor.y() + p.offset_mm.y());
@@ -58,28 +58,17 @@ std::string sheet_svg(const NestSettings& s, std::size_t sheet, std::size_t shee
             << num(-p.rotation_deg) << ")\">" << fab::xml_escape(piece.text) << "</text>\n";
   }
   std::ostringstream svg;
-  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(s.sheet_width_mm)
-      << "mm\" height=\"" << num(h) << "mm\" viewBox=\"0 0 " << num(s.sheet_width_mm) << ' '
-      << num(h) << "\">\n"
-      << "<title>Class cutting job: sheet " << sheet + 1 << " of " << sheets << "</title>\n"
+  svg << fab::laser_svg_start(s.sheet_width_mm, h) << "<title>Class cutting job: sheet "
+      << sheet + 1 << " of " << sheets << "</title>\n"
       << "<desc>Units: mm. Cut: red #FF0000 hairline paths. Engrave: black text, the top face of "
          "each wing. "
       << "Pieces are at least " << num(s.gap_mm) << " mm apart and " << num(s.margin_mm)
       << " mm from the edge.</desc>\n"
-      << "<g id=\"cut\" fill=\"none\" stroke=\"#FF0000\" stroke-width=\"0.01\">\n"
-      << cut.str() << "</g>\n"
-      << "<g id=\"engrave\" fill=\"#000000\" stroke=\"none\" font-family=\"Arial, Helvetica, "
-         "sans-serif\">\n"
-      << engrave.str() << "</g>\n</svg>\n";
+      << fab::laser_svg_layers(cut.str(), engrave.str());
   return svg.str();
 }
 
-}  // namespace
-
-std::string class_cutting_json(const std::string& request_json) {
-  const Json request = json_read::parse(request_json);
-  if (!request.is_object()) throw InputError("request: expected an object {\"designs\": [...]}");
+NestSettings read_nest_settings(const Json& request) {
   NestSettings settings;
   settings.sheet_width_mm =
       json_read::optional_number(request, "sheet_width_mm", "", -1e9, 1e9, settings.sheet_width_mm);
@@ -89,54 +78,82 @@ std::string class_cutting_json(const std::string& request_json) {
   settings.margin_mm =
       json_read::optional_number(request, "margin_mm", "", -1e9, 1e9, settings.margin_mm);
   validate(settings);
-  const Json& designs = json_read::member(request, "designs", "");
-  if (!designs.is_array() || designs.empty() || designs.size() > kMaxDesigns) {
-    throw InputError("designs: expected a list of 1 to " + std::to_string(kMaxDesigns) +
-                     " {\"name\", \"design\"}");
-  }
+  return settings;
+}
 
-  // every wing of every design, as cut, with its label
-  std::vector<Piece> pieces;
-  std::vector<NestPiece> outlines;
-  for (std::size_t d = 0; d < designs.size(); ++d) {
-    const std::string path = "designs[" + std::to_string(d) + "]";
-    const std::string name = json_read::text_member(designs[d], "name", path, "", 120);
-    Design design;
-    try {
-      design = read_design_json(json_read::object_member(designs[d], "design", path).dump());
-    } catch (const InputError& err) {
-      throw InputError(path + ".design: " + err.what());
-    }
-    const JointDimensions dim = joint_dimensions(design);
-    for (std::size_t j = 0; j < design.wings.size(); ++j) {
-      Piece piece{
-          name, j + 1, design.wings.size(), cut_outline_mm(design.wings[j], dim.root_cut_radius_mm),
-          {},   ""};
-      if (piece.outline_mm.size() < 3) {
-        throw InputError(path + ".design.wings[" + std::to_string(j) +
-                         "]: nothing is left beyond the joint's slot floor");
-      }
-      piece.text = name + " \u00b7 wing " + std::to_string(j + 1) + "/" +
-                   std::to_string(design.wings.size());
-      const fab::Extent e = fab::extent_of(piece.outline_mm);
-      piece.label = fab::fit_label(piece.outline_mm, piece.text.size(), kMaxLabelFont_mm,
-                                   kMinLabelFont_mm, e.x_min + dim.slot_depth_mm + 1.0);
-      outlines.push_back({piece.outline_mm});
-      pieces.push_back(std::move(piece));
-    }
-  }
-
-  NestResult nest;
+// every wing of the request's d-th design, as cut, with its label
+void add_design_pieces(const Json& entry, std::size_t d, std::vector<Piece>& pieces) {
+  const std::string path = "designs[" + std::to_string(d) + "]";
+  const std::string name = json_read::text_member(entry, "name", path, "", 120);
+  Design design;
   try {
-    nest = nest_pieces(outlines, settings);
+    design = read_design_json(json_read::object_member(entry, "design", path).dump());
   } catch (const InputError& err) {
-    // name the child and the wing rather than the piece index
+    throw InputError(path + ".design: " + err.what());
+  }
+  const JointDimensions dim = joint_dimensions(design);
+  for (std::size_t j = 0; j < design.wings.size(); ++j) {
+    Piece piece{
+        name, j + 1, design.wings.size(), cut_outline_mm(design.wings[j], dim.root_cut_radius_mm),
+        {},   ""};
+    if (piece.outline_mm.size() < 3) {
+      throw InputError(path + ".design.wings[" + std::to_string(j) +
+                       "]: nothing is left beyond the joint's slot floor");
+    }
+    piece.text =
+        name + " \u00b7 wing " + std::to_string(j + 1) + "/" + std::to_string(design.wings.size());
+    const fab::Extent e = fab::extent_of(piece.outline_mm);
+    piece.label = fab::fit_label(piece.outline_mm, piece.text.size(), kMaxLabelFont_mm,
+                                 kMinLabelFont_mm, e.x_min + dim.slot_depth_mm + 1.0);
+    pieces.push_back(std::move(piece));
+  }
+}
+
+// nest_pieces, its errors naming the child and the wing rather than the piece index
+NestResult nest_named(const std::vector<Piece>& pieces, const NestSettings& settings) {
+  std::vector<NestPiece> outlines;
+  for (const Piece& piece : pieces) outlines.push_back({piece.outline_mm});
+  try {
+    return nest_pieces(outlines, settings);
+  } catch (const InputError& err) {
     const std::string what = err.what();
     const std::size_t end = what.find(']');
     const std::size_t i = what.rfind("pieces[", 0) == 0 ? std::stoul(what.substr(7, end - 7)) : 0;
     throw InputError(pieces[i].name + ", wing " + std::to_string(pieces[i].wing) +
                      what.substr(end + 1));
   }
+}
+
+Json placements_json(const NestResult& nest, const std::vector<Piece>& pieces,
+                     const NestSettings& settings) {
+  Json list = Json::array();
+  for (const NestPlacement& p : nest.placements) {
+    Json outline = Json::array();
+    for (const auto& q : p.outline_mm) outline.push_back({q.x(), settings.sheet_height_mm - q.y()});
+    list.push_back({{"name", pieces[p.piece].name},
+                    {"wing", pieces[p.piece].wing},
+                    {"sheet", p.sheet},
+                    {"rotation_deg", p.rotation_deg},
+                    {"label", pieces[p.piece].text},
+                    {"outline_mm", outline}});
+  }
+  return list;
+}
+
+}  // namespace
+
+std::string class_cutting_json(const std::string& request_json) {
+  const Json request = json_read::parse(request_json);
+  if (!request.is_object()) throw InputError("request: expected an object {\"designs\": [...]}");
+  const NestSettings settings = read_nest_settings(request);
+  const Json& designs = json_read::member(request, "designs", "");
+  if (!designs.is_array() || designs.empty() || designs.size() > kMaxDesigns) {
+    throw InputError("designs: expected a list of 1 to " + std::to_string(kMaxDesigns) +
+                     " {\"name\", \"design\"}");
+  }
+  std::vector<Piece> pieces;
+  for (std::size_t d = 0; d < designs.size(); ++d) add_design_pieces(designs[d], d, pieces);
+  const NestResult nest = nest_named(pieces, settings);
 
   Json out = Json::object();
   out["sheet_count"] = nest.sheet_count;
@@ -149,18 +166,7 @@ std::string class_cutting_json(const std::string& request_json) {
   for (std::size_t s = 0; s < nest.sheet_count; ++s)
     sheets.push_back(sheet_svg(settings, s, nest.sheet_count, pieces, nest));
   out["sheets"] = std::move(sheets);
-  Json list = Json::array();
-  for (const NestPlacement& p : nest.placements) {
-    Json outline = Json::array();
-    for (const auto& q : p.outline_mm) outline.push_back({q.x(), settings.sheet_height_mm - q.y()});
-    list.push_back({{"name", pieces[p.piece].name},
-                    {"wing", pieces[p.piece].wing},
-                    {"sheet", p.sheet},
-                    {"rotation_deg", p.rotation_deg},
-                    {"label", pieces[p.piece].text},
-                    {"outline_mm", outline}});
-  }
-  out["pieces"] = std::move(list);
+  out["pieces"] = placements_json(nest, pieces, settings);
   return out.dump();
 }
 

@@ -223,31 +223,17 @@ std::vector<Eigen::Vector2d> cut_outline_mm(const Wing& wing, double root_radius
   return fab::clip_below_x(mm, root_radius_mm);
 }
 
-std::string joint_plan_json(const Design& design, const std::string& options_json) {
-  fab::Options options(options_json);
-  const JointDimensions dim = fab::read_joint_dimensions(design, options);
-  const bool holes = options.flag("launch_pad_holes", false);
-  const double hole_d = options.number("launch_pad_hole_diameter_mm", 2.0, 0.5, 5.0);
-  const int segments = static_cast<int>(options.number("circular_segments", 96, 16, 512));
-  options.reject_unknown();
-  validate_design(design);
+namespace {
 
-  const double bore_r = 0.5 * dim.bore_diameter_mm;
-  const double floor = dim.slot_floor_radius_mm;
-  const double x_out = dim.root_cut_radius_mm + dim.slot_depth_mm;  // socket's outer face
-  const double c2 = 0.5 * dim.slot_clearance_mm;
-  const double h_mm = 1000.0 * design.wing_height_m;
+// the hub spans every socket; its bottom is just under the lowest socket corner, so the
+// joint stands on the build plate with the sockets reaching down to it
+struct HubSpan {
+  double y_low_mm = 0.0;
+  double y_high_mm = 0.0;
+};
 
-  // each wing's slot and socket, from the board's chord over the slot
-  const WingSlots ws = wing_slots(design, dim);
-  const std::vector<Box>& slots = ws.slots;
-  const std::vector<Box>& sockets = ws.sockets;
-  const std::vector<fab::Extent>& chords = ws.chords;
-  if (const std::string clash = slot_clash(design, ws); !clash.empty()) throw InputError(clash);
-
-  // the hub spans every socket; its bottom is just under the lowest socket corner, so the
-  // joint stands on the build plate with the sockets reaching down to it
-  double y_low = h_mm, y_high = h_mm;
+HubSpan hub_span(const std::vector<Box>& sockets, double wing_height_mm) {
+  double y_low = wing_height_mm, y_high = wing_height_mm;
   for (const Box& s : sockets) {
     for (int corner = 0; corner < 8; ++corner) {
       Eigen::Vector3d p = s.center;
@@ -258,40 +244,42 @@ std::string joint_plan_json(const Design& design, const std::string& options_jso
   }
   y_low -= kUnder_mm;
   y_high = std::max(y_high, y_low + kMinHubHeight_mm);
-  const double hub_height = y_high - y_low;
-  PrintFrame pf;
-  pf.bottom_y_mm = holes ? y_low - kFlangeHeight_mm : y_low;
-  const double total_height = y_high - pf.bottom_y_mm;
+  return {y_low, y_high};
+}
 
-  Json add = Json::array(), subtract = Json::array();
-  add.push_back(cylinder_json("hub", pf, dim.hub_radius_mm, hub_height,
-                              Eigen::Vector3d(0, 0.5 * (y_low + y_high), 0)));
-  for (std::size_t j = 0; j < sockets.size(); ++j) {
-    add.push_back(box_json("socket-" + std::to_string(j + 1), pf, sockets[j]));
-  }
-  subtract.push_back(cylinder_json("bore", pf, bore_r, total_height + 2 * kThrough_mm,
-                                   Eigen::Vector3d(0, pf.bottom_y_mm + 0.5 * total_height, 0)));
-  for (std::size_t j = 0; j < slots.size(); ++j) {
-    subtract.push_back(box_json("slot-" + std::to_string(j + 1), pf, slots[j]));
-  }
-  // launch-pad holes (paper Fig. 6): three pins of the pad drive the joint through a flange
-  const double hole_circle_r = bore_r + 1.2 + 0.5 * hole_d;
-  const double flange_r = hole_circle_r + 0.5 * hole_d + 1.2;
-  if (holes) {
-    // the flange reaches into the hub by kUnder_mm so that their faces do not coincide
-    const double flange_mid = pf.bottom_y_mm + 0.5 * (kFlangeHeight_mm + kUnder_mm);
-    add.push_back(
-        cylinder_json("flange", pf, flange_r, kFlangeHeight_mm + kUnder_mm, {0, flange_mid, 0}));
-    for (int k = 0; k < kLaunchPadHoles; ++k) {
-      const double a = deg_to_rad(90.0 + 360.0 * k / kLaunchPadHoles);
-      subtract.push_back(
-          cylinder_json("launch-pad-hole-" + std::to_string(k + 1), pf, 0.5 * hole_d,
-                        kFlangeHeight_mm + 2 * kThrough_mm,
-                        {hole_circle_r * std::cos(a), flange_mid, -hole_circle_r * std::sin(a)}));
-    }
-  }
+// launch-pad holes (paper Fig. 6): three pins of the pad drive the joint through a flange
+struct LaunchPad {
+  double hole_diameter_mm = 0.0;
+  double hole_circle_radius_mm = 0.0;
+  double flange_radius_mm = 0.0;
+};
 
-  // what each slot should be, in the print frame, for viewers and for checking a mesh
+LaunchPad launch_pad(double bore_radius_mm, double hole_diameter_mm) {
+  LaunchPad pad;
+  pad.hole_diameter_mm = hole_diameter_mm;
+  pad.hole_circle_radius_mm = bore_radius_mm + 1.2 + 0.5 * hole_diameter_mm;
+  pad.flange_radius_mm = pad.hole_circle_radius_mm + 0.5 * hole_diameter_mm + 1.2;
+  return pad;
+}
+
+void add_launch_pad(const LaunchPad& pad, const PrintFrame& pf, Json& add, Json& subtract) {
+  // the flange reaches into the hub by kUnder_mm so that their faces do not coincide
+  const double flange_mid = pf.bottom_y_mm + 0.5 * (kFlangeHeight_mm + kUnder_mm);
+  add.push_back(cylinder_json("flange", pf, pad.flange_radius_mm, kFlangeHeight_mm + kUnder_mm,
+                              {0, flange_mid, 0}));
+  const double r = pad.hole_circle_radius_mm;
+  for (int k = 0; k < kLaunchPadHoles; ++k) {
+    const double a = deg_to_rad(90.0 + 360.0 * k / kLaunchPadHoles);
+    subtract.push_back(cylinder_json("launch-pad-hole-" + std::to_string(k + 1), pf,
+                                     0.5 * pad.hole_diameter_mm, kFlangeHeight_mm + 2 * kThrough_mm,
+                                     {r * std::cos(a), flange_mid, -r * std::sin(a)}));
+  }
+}
+
+// what each slot should be, in the print frame, for viewers and for checking a mesh
+Json wing_slot_records(const Design& design, const PrintFrame& pf, const JointDimensions& dim,
+                       const std::vector<fab::Extent>& chords) {
+  const double c2 = 0.5 * dim.slot_clearance_mm;
   Json wings = Json::array();
   for (std::size_t j = 0; j < design.wings.size(); ++j) {
     const Wing& wing = design.wings[j];
@@ -304,11 +292,73 @@ std::string joint_plan_json(const Design& design, const std::string& options_jso
     w["radial"] = vec(pf.rotation * f.radial, 9);
     w["chordwise"] = vec(pf.rotation * f.chordwise, 9);
     w["normal"] = vec(pf.rotation * f.normal, 9);
-    w["slot_floor_radius_mm"] = std::stod(num(floor, 6));
+    w["slot_floor_radius_mm"] = std::stod(num(dim.slot_floor_radius_mm, 6));
     w["slot_chord_mm"] = {std::stod(num(chords[j].y_min - c2, 6)),
                           std::stod(num(chords[j].y_max + c2, 6))};
     wings.push_back(w);
   }
+  return wings;
+}
+
+Json plan_dimensions(const JointDimensions& dim, const HubSpan& hub, const PrintFrame& pf,
+                     double wing_height_mm, const LaunchPad* pad) {
+  const double x_out = dim.root_cut_radius_mm + dim.slot_depth_mm;  // socket's outer face
+  Json dims;
+  dims["bore_diameter_mm"] = std::stod(num(dim.bore_diameter_mm, 6));
+  dims["hub_radius_mm"] = std::stod(num(dim.hub_radius_mm, 6));
+  dims["slot_floor_radius_mm"] = std::stod(num(dim.slot_floor_radius_mm, 6));
+  dims["hub_height_mm"] = std::stod(num(hub.y_high_mm - hub.y_low_mm, 6));
+  dims["total_height_mm"] = std::stod(num(hub.y_high_mm - pf.bottom_y_mm, 6));
+  dims["wing_height_above_bottom_mm"] = std::stod(num(wing_height_mm - pf.bottom_y_mm, 6));
+  dims["slot_thickness_mm"] = std::stod(num(dim.slot_thickness_mm, 6));
+  dims["slot_depth_mm"] = std::stod(num(x_out - dim.slot_floor_radius_mm, 6));
+  dims["socket_wall_mm"] = std::stod(num(dim.socket_wall_mm, 6));
+  dims["root_cut_radius_mm"] = std::stod(num(dim.root_cut_radius_mm, 6));
+  if (pad) {
+    dims["launch_pad_hole_diameter_mm"] = std::stod(num(pad->hole_diameter_mm, 6));
+    dims["launch_pad_hole_circle_radius_mm"] = std::stod(num(pad->hole_circle_radius_mm, 6));
+    dims["flange_radius_mm"] = std::stod(num(pad->flange_radius_mm, 6));
+  }
+  return dims;
+}
+
+}  // namespace
+
+std::string joint_plan_json(const Design& design, const std::string& options_json) {
+  fab::Options options(options_json);
+  const JointDimensions dim = fab::read_joint_dimensions(design, options);
+  const bool holes = options.flag("launch_pad_holes", false);
+  const double hole_d = options.number("launch_pad_hole_diameter_mm", 2.0, 0.5, 5.0);
+  const int segments = static_cast<int>(options.number("circular_segments", 96, 16, 512));
+  options.reject_unknown();
+  validate_design(design);
+
+  const double bore_r = 0.5 * dim.bore_diameter_mm;
+  const double h_mm = 1000.0 * design.wing_height_m;
+
+  // each wing's slot and socket, from the board's chord over the slot
+  const WingSlots ws = wing_slots(design, dim);
+  if (const std::string clash = slot_clash(design, ws); !clash.empty()) throw InputError(clash);
+
+  const HubSpan hub = hub_span(ws.sockets, h_mm);
+  const double hub_height = hub.y_high_mm - hub.y_low_mm;
+  PrintFrame pf;
+  pf.bottom_y_mm = holes ? hub.y_low_mm - kFlangeHeight_mm : hub.y_low_mm;
+  const double total_height = hub.y_high_mm - pf.bottom_y_mm;
+
+  Json add = Json::array(), subtract = Json::array();
+  add.push_back(cylinder_json("hub", pf, dim.hub_radius_mm, hub_height,
+                              Eigen::Vector3d(0, 0.5 * (hub.y_low_mm + hub.y_high_mm), 0)));
+  for (std::size_t j = 0; j < ws.sockets.size(); ++j) {
+    add.push_back(box_json("socket-" + std::to_string(j + 1), pf, ws.sockets[j]));
+  }
+  subtract.push_back(cylinder_json("bore", pf, bore_r, total_height + 2 * kThrough_mm,
+                                   Eigen::Vector3d(0, pf.bottom_y_mm + 0.5 * total_height, 0)));
+  for (std::size_t j = 0; j < ws.slots.size(); ++j) {
+    subtract.push_back(box_json("slot-" + std::to_string(j + 1), pf, ws.slots[j]));
+  }
+  const LaunchPad pad = launch_pad(bore_r, hole_d);
+  if (holes) add_launch_pad(pad, pf, add, subtract);
 
   Json plan;
   plan["format"] = "bamboo-joint-plan";
@@ -323,24 +373,8 @@ std::string joint_plan_json(const Design& design, const std::string& options_jso
   plan["result"] = "union(add) minus union(subtract)";
   plan["add"] = add;
   plan["subtract"] = subtract;
-  Json dims;
-  dims["bore_diameter_mm"] = std::stod(num(dim.bore_diameter_mm, 6));
-  dims["hub_radius_mm"] = std::stod(num(dim.hub_radius_mm, 6));
-  dims["slot_floor_radius_mm"] = std::stod(num(floor, 6));
-  dims["hub_height_mm"] = std::stod(num(hub_height, 6));
-  dims["total_height_mm"] = std::stod(num(total_height, 6));
-  dims["wing_height_above_bottom_mm"] = std::stod(num(h_mm - pf.bottom_y_mm, 6));
-  dims["slot_thickness_mm"] = std::stod(num(dim.slot_thickness_mm, 6));
-  dims["slot_depth_mm"] = std::stod(num(x_out - floor, 6));
-  dims["socket_wall_mm"] = std::stod(num(dim.socket_wall_mm, 6));
-  dims["root_cut_radius_mm"] = std::stod(num(dim.root_cut_radius_mm, 6));
-  if (holes) {
-    dims["launch_pad_hole_diameter_mm"] = std::stod(num(hole_d, 6));
-    dims["launch_pad_hole_circle_radius_mm"] = std::stod(num(hole_circle_r, 6));
-    dims["flange_radius_mm"] = std::stod(num(flange_r, 6));
-  }
-  plan["dimensions"] = dims;
-  plan["wings"] = wings;
+  plan["dimensions"] = plan_dimensions(dim, hub, pf, h_mm, holes ? &pad : nullptr);
+  plan["wings"] = wing_slot_records(design, pf, dim, ws.chords);
   plan["print"] = {
       {"orientation", "standing on its flat bottom face, stick axis vertical, as exported"},
       {"supports",

@@ -118,6 +118,20 @@ std::vector<std::string> wrap(const std::string& text, double width_mm, double f
   return lines;
 }
 
+std::string laser_svg_start(double width_mm, double height_mm) {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+         "width=\"" +
+         num(width_mm) + "mm\" height=\"" + num(height_mm) + "mm\" viewBox=\"0 0 " + num(width_mm) +
+         " " + num(height_mm) + "\">\n";
+}
+
+std::string laser_svg_layers(const std::string& cut, const std::string& engrave) {
+  return "<g id=\"cut\" fill=\"none\" stroke=\"#FF0000\" stroke-width=\"0.01\">\n" + cut +
+         "</g>\n<g id=\"engrave\" fill=\"#000000\" stroke=\"none\" "
+         "font-family=\"Arial, Helvetica, sans-serif\">\n" +
+         engrave + "</g>\n</svg>\n";
+}
+
 std::string svg_text(double x, double y, double font_mm, const std::string& text,
                      const std::string& extra) {
   std::ostringstream o;

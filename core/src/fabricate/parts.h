@@ -99,6 +99,13 @@ double text_width_mm(const std::string& text, double font_mm);
 /// split between characters).
 std::vector<std::string> wrap(const std::string& text, double width_mm, double font_mm);
 
+/// The start of a laser cutter's SVG, width x height mm with 1 user unit = 1 mm: the XML
+/// declaration and the <svg> element's opening tag.
+std::string laser_svg_start(double width_mm, double height_mm);
+
+/// The cut group (red #FF0000 hairline paths), the engrave group (black text) and the SVG's end.
+std::string laser_svg_layers(const std::string& cut, const std::string& engrave);
+
 /// One SVG <text> element at baseline (x, y); `extra` holds further attributes.
 std::string svg_text(double x, double y, double font_mm, const std::string& text,
                      const std::string& extra = "");

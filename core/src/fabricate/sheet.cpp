@@ -293,6 +293,66 @@ std::string scale_check(double x, double y, double width, const Words& words) {
   return o.str();
 }
 
+// the parts: every wing, then one gauge per mounting angle (its wings listed on it)
+std::vector<Part> sheet_parts(const Design& design, const Words& words) {
+  const double stick_r_mm = 500.0 * design.stick.diameter_m;
+  std::vector<Part> parts;
+  for (std::size_t j = 0; j < design.wings.size(); ++j)
+    parts.push_back(wing_part(design.wings[j], j + 1, stick_r_mm, words));
+  std::map<std::string, std::string> gauge_wings;  // angle text -> wing numbers
+  std::vector<double> gauge_angles;
+  for (std::size_t j = 0; j < design.wings.size(); ++j) {
+    const std::string key = num(rad_to_deg(design.wings[j].mounting_angle_rad), 1);
+    if (!gauge_wings.count(key))
+      gauge_angles.push_back(rad_to_deg(design.wings[j].mounting_angle_rad));
+    gauge_wings[key] += (gauge_wings[key].empty() ? "" : ", ") + std::to_string(j + 1);
+  }
+  for (const double a : gauge_angles) {
+    const std::string wings = gauge_wings[num(a, 1)];
+    // one gauge serves every wing; several say which wings each is for
+    parts.push_back(gauge_part(
+        a, gauge_angles.size() == 1 ? "" : words("gauge_wings", {{"wings", wings}}), words));
+  }
+  return parts;
+}
+
+// a page of the tiled pattern: its name, the pattern clipped to the tile, the tape marks
+std::string tile_page(const std::vector<SheetTile>& tiles, std::size_t t, const fab::TileGrid& grid,
+                      const std::string& pattern, const Words& words) {
+  const SheetTile& tile = tiles[t];
+  std::ostringstream o;
+  o << svg_text(kMargin_mm, kMargin_mm + kLabelFont_mm, kLabelFont_mm,
+                words("pattern", {{"tile", tile.name}}), " font-weight=\"bold\"")
+    << "<g transform=\"translate(" << num(tile.page_x_mm - tile.x_mm, 3) << ' '
+    << num(tile.page_y_mm - tile.y_mm, 3) << ")\">\n<clipPath id=\"tile-" << tile.name
+    << "\"><rect x=\"" << num(tile.x_mm, 3) << "\" y=\"" << num(tile.y_mm, 3) << "\" width=\""
+    << num(tile.width_mm, 3) << "\" height=\"" << num(tile.height_mm, 3)
+    << "\"/></clipPath>\n<g clip-path=\"url(#tile-" << tile.name << ")\">\n"
+    << pattern << "</g>\n"
+    << fab::tile_marks(tiles, t, grid, kLabelFont_mm, words("cut_here")) << "</g>\n";
+  return o.str();
+}
+
+// page k of `pages`: the body, with its number at the bottom right
+std::string page_svg(const std::string& name, const std::string& font, double page_w, double page_h,
+                     const std::string& body, std::size_t k, std::size_t pages,
+                     const Words& words) {
+  std::ostringstream svg;
+  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(page_w) << "mm\" height=\""
+      << num(page_h) << "mm\" viewBox=\"0 0 " << num(page_w) << ' ' << num(page_h) << "\" "
+      << "font-family=\"" << xml_escape(font) << "\">\n"
+      << "<title>" << xml_escape(name) << ": build sheet, " << k + 1 << '/' << pages << "</title>\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
+      << body
+      << svg_text(
+             page_w - kMargin_mm, page_h - kMargin_mm, kLabelFont_mm,
+             words("page", {{"page", std::to_string(k + 1)}, {"pages", std::to_string(pages)}}),
+             " class=\"page-number\" text-anchor=\"end\"")
+      << "</svg>\n";
+  return svg.str();
+}
+
 }  // namespace
 
 BuildSheet build_sheet(const Design& design, const std::string& options_json) {
@@ -312,25 +372,7 @@ BuildSheet build_sheet(const Design& design, const std::string& options_json) {
   const double width = page_w - 2 * kMargin_mm;
   const double bottom = page_h - kMargin_mm - kFooter_mm;
 
-  // the parts: every wing, then one gauge per mounting angle (its wings listed on it)
-  const double stick_r_mm = 500.0 * design.stick.diameter_m;
-  std::vector<Part> parts;
-  for (std::size_t j = 0; j < design.wings.size(); ++j)
-    parts.push_back(wing_part(design.wings[j], j + 1, stick_r_mm, words));
-  std::map<std::string, std::string> gauge_wings;  // angle text -> wing numbers
-  std::vector<double> gauge_angles;
-  for (std::size_t j = 0; j < design.wings.size(); ++j) {
-    const std::string key = num(rad_to_deg(design.wings[j].mounting_angle_rad), 1);
-    if (!gauge_wings.count(key))
-      gauge_angles.push_back(rad_to_deg(design.wings[j].mounting_angle_rad));
-    gauge_wings[key] += (gauge_wings[key].empty() ? "" : ", ") + std::to_string(j + 1);
-  }
-  for (const double a : gauge_angles) {
-    const std::string wings = gauge_wings[num(a, 1)];
-    // one gauge serves every wing; several say which wings each is for
-    parts.push_back(gauge_part(
-        a, gauge_angles.size() == 1 ? "" : words("gauge_wings", {{"wings", wings}}), words));
-  }
+  const std::vector<Part> parts = sheet_parts(design, words);
 
   // page 1's top: title, scale check and steps; the steps differ when the parts need pages of their
   // own
@@ -423,37 +465,15 @@ BuildSheet build_sheet(const Design& design, const std::string& options_json) {
       SheetTile& tile = sheet.tiles[t];
       tile.page_x_mm = kMargin_mm;
       tile.page_y_mm = kMargin_mm + kTileHeader_mm;
-      std::ostringstream& o = bodies.emplace_back();
-      o << svg_text(kMargin_mm, kMargin_mm + kLabelFont_mm, kLabelFont_mm,
-                    words("pattern", {{"tile", tile.name}}), " font-weight=\"bold\"")
-        << "<g transform=\"translate(" << num(tile.page_x_mm - tile.x_mm, 3) << ' '
-        << num(tile.page_y_mm - tile.y_mm, 3) << ")\">\n<clipPath id=\"tile-" << tile.name
-        << "\"><rect x=\"" << num(tile.x_mm, 3) << "\" y=\"" << num(tile.y_mm, 3) << "\" width=\""
-        << num(tile.width_mm, 3) << "\" height=\"" << num(tile.height_mm, 3)
-        << "\"/></clipPath>\n<g clip-path=\"url(#tile-" << tile.name << ")\">\n"
-        << pattern.str() << "</g>\n"
-        << fab::tile_marks(sheet.tiles, t, grid, kLabelFont_mm, words("cut_here")) << "</g>\n";
+      bodies.emplace_back() << tile_page(sheet.tiles, t, grid, pattern.str(), words);
     }
   }
 
   // every page: its number at the bottom right
   const std::string font = fab::sheet_font_family(words.language);
   for (std::size_t k = 0; k < bodies.size(); ++k) {
-    std::ostringstream svg;
-    svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-        << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(page_w) << "mm\" height=\""
-        << num(page_h) << "mm\" viewBox=\"0 0 " << num(page_w) << ' ' << num(page_h) << "\" "
-        << "font-family=\"" << xml_escape(font) << "\">\n"
-        << "<title>" << xml_escape(design.name) << ": build sheet, " << k + 1 << '/'
-        << bodies.size() << "</title>\n"
-        << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
-        << bodies[k].str()
-        << svg_text(page_w - kMargin_mm, page_h - kMargin_mm, kLabelFont_mm,
-                    words("page", {{"page", std::to_string(k + 1)},
-                                   {"pages", std::to_string(bodies.size())}}),
-                    " class=\"page-number\" text-anchor=\"end\"")
-        << "</svg>\n";
-    sheet.pages_svg.push_back(svg.str());
+    sheet.pages_svg.push_back(
+        page_svg(design.name, font, page_w, page_h, bodies[k].str(), k, bodies.size(), words));
   }
   return sheet;
 }

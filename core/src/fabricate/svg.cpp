@@ -16,9 +16,109 @@
 namespace bamboo {
 
 namespace {
+
+using fab::num;
+
 constexpr double kCalibration_mm = 10.0;
 constexpr double kInfoFont_mm = 3.0;
 constexpr double kLabelStrip_mm = 6.5;  // room under a piece whose label does not fit inside
+
+// the pieces as cut, each with its label inside (or under it when the wing is too small), and
+// the room each takes on the sheet
+struct WingPieces {
+  std::vector<std::vector<Eigen::Vector2d>> outlines;
+  std::vector<fab::LabelBox> labels;
+  std::vector<std::string> line1, line2;
+  std::vector<fab::Item> items;
+};
+
+WingPieces wing_pieces(const Design& design, const JointDimensions& dim) {
+  const std::size_t n = design.wings.size();
+  WingPieces w;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Wing& wing = design.wings[j];
+    w.outlines.push_back(cut_outline_mm(wing, dim.root_cut_radius_mm));
+    const auto& piece = w.outlines.back();
+    if (piece.size() < 3) {
+      throw InputError("wings[" + std::to_string(j) +
+                       "].outline_mm: nothing is left of the wing "
+                       "beyond the joint's slot floor at " +
+                       num(dim.root_cut_radius_mm, 1) + " mm");
+    }
+    w.line1.push_back(design.name.substr(0, 28) + " \u00b7 wing " + std::to_string(j + 1) + " of " +
+                      std::to_string(n) + " \u00b7 TOP FACE");
+    w.line2.push_back(fab::mounting_label(wing) + " \u00b7 leading edge \u2191");
+    const std::size_t chars = std::max(w.line1.back().size(), w.line2.back().size());
+    const fab::Extent e = fab::extent_of(piece);
+    w.labels.push_back(fab::fit_label(piece, chars, 3.0, 1.2, e.x_min + dim.slot_depth_mm + 1.0));
+    w.items.push_back({e.width(), e.height() + (w.labels.back().fits ? 0.0 : kLabelStrip_mm)});
+  }
+  return w;
+}
+
+// the notes: material, stick, joint, conventions
+std::vector<std::string> sheet_notes(const Design& design, const JointDimensions& dim,
+                                     const std::string& material) {
+  const std::size_t n = design.wings.size();
+  const double thickness_mm = 1000.0 * design.board.thickness_m;
+  return {design.name + ": wings to laser-cut",
+          "Material: " + num(thickness_mm, 2) + " mm " + material + ", " + std::to_string(n) +
+              " wing" + (n == 1 ? "" : "s") + ", engraved face up = top face",
+          "Stick: cut a " + num(1000.0 * design.stick.diameter_m, 2) + " mm dowel to " +
+              num(1000.0 * design.stick.length_m, 1) + " mm; wings at " +
+              num(1000.0 * design.wing_height_m, 1) + " mm from its bottom end",
+          "Joint: print joint.stl (bore " + num(dim.bore_diameter_mm, 2) + " mm, slots " +
+              num(dim.slot_thickness_mm, 2) + " mm); push each wing in to its slot floor",
+          "Red hairline = cut, black = engrave. The square must measure 10 mm."};
+}
+
+void place_on_sheet(std::vector<fab::Item>& items, double sheet_w, double sheet_h, double margin,
+                    double gap) {
+  if (fab::shelf_pack(items, margin, margin, sheet_w - 2 * margin, sheet_h - 2 * margin, gap))
+    return;
+  double area = 0.0;
+  for (const auto& item : items) area += (item.width_mm + gap) * (item.height_mm + gap);
+  throw InputError("options.sheet_width_mm: the pieces do not fit on a " + num(sheet_w, 1) + " x " +
+                   num(sheet_h, 1) + " mm sheet (they need about " + num(area, 0) +
+                   " mm2 and each piece must fit across it); use a larger sheet");
+}
+
+void draw_pieces(const Design& design, const JointDimensions& dim, const WingPieces& w,
+                 std::ostringstream& cut, std::ostringstream& engrave) {
+  for (std::size_t j = 0; j < design.wings.size(); ++j) {
+    const fab::Item& it = w.items[j];
+    const double cut_area = std::abs(signed_area(w.outlines[j]));
+    const Wing& wing = design.wings[j];
+    const double design_area =
+        1e6 * wing.scale * wing.scale * std::abs(signed_area(wing.outline_m));
+    cut << "<path id=\"wing-" << j + 1 << "\" data-wing=\"" << j << "\" data-area-mm2=\""
+        << num(cut_area, 3) << "\" data-design-area-mm2=\"" << num(design_area, 3)
+        << "\" data-root-cut-mm=\"" << num(dim.root_cut_radius_mm, 4) << "\" d=\""
+        << fab::piece_path(w.outlines[j], it.x_mm, it.y_mm) << "\"/>\n";
+    engrave << fab::piece_label(w.outlines[j], w.labels[j], it.x_mm, it.y_mm, w.line1[j],
+                                w.line2[j]);
+  }
+}
+
+void draw_notes(const fab::Item& notes, const std::vector<std::string>& info,
+                std::ostringstream& engrave) {
+  for (std::size_t i = 0; i < info.size(); ++i) {
+    engrave << "<text x=\"" << num(notes.x_mm) << "\" y=\""
+            << num(notes.y_mm + (1.3 * i + 1.0) * kInfoFont_mm) << "\" font-size=\""
+            << num(kInfoFont_mm) << "\">" << fab::xml_escape(info[i]) << "</text>\n";
+  }
+}
+
+void draw_calibration_square(const fab::Item& square, std::ostringstream& cut,
+                             std::ostringstream& engrave) {
+  const double sx = square.x_mm, sy = square.y_mm, s = kCalibration_mm;
+  cut << "<path id=\"calibration-square\" d=\"M " << num(sx) << ' ' << num(sy) << " L "
+      << num(sx + s) << ' ' << num(sy) << " L " << num(sx + s) << ' ' << num(sy + s) << " L "
+      << num(sx) << ' ' << num(sy + s) << " Z\"/>\n";
+  engrave << "<text x=\"" << num(sx + s + 1.5) << "\" y=\"" << num(sy + 0.5 * s + 1.0)
+          << "\" font-size=\"3\">10 mm</text>\n";
+}
+
 }  // namespace
 
 std::string export_wings_svg(const Design& design, const std::string& options_json) {
@@ -32,101 +132,31 @@ std::string export_wings_svg(const Design& design, const std::string& options_js
   options.reject_unknown();
   validate_design(design);
 
-  using fab::num;
   const std::size_t n = design.wings.size();
-  const double thickness_mm = 1000.0 * design.board.thickness_m;
-
-  // the pieces as cut, each with its label inside (or under it when the wing is too small)
-  std::vector<std::vector<Eigen::Vector2d>> pieces;
-  std::vector<fab::LabelBox> labels;
-  std::vector<std::string> line1, line2;
-  std::vector<fab::Item> items;
-  for (std::size_t j = 0; j < n; ++j) {
-    const Wing& wing = design.wings[j];
-    pieces.push_back(cut_outline_mm(wing, dim.root_cut_radius_mm));
-    if (pieces.back().size() < 3) {
-      throw InputError("wings[" + std::to_string(j) +
-                       "].outline_mm: nothing is left of the wing "
-                       "beyond the joint's slot floor at " +
-                       num(dim.root_cut_radius_mm, 1) + " mm");
-    }
-    line1.push_back(design.name.substr(0, 28) + " \u00b7 wing " + std::to_string(j + 1) + " of " +
-                    std::to_string(n) + " \u00b7 TOP FACE");
-    line2.push_back(fab::mounting_label(wing) + " \u00b7 leading edge \u2191");
-    const std::size_t chars = std::max(line1.back().size(), line2.back().size());
-    const fab::Extent e = fab::extent_of(pieces.back());
-    labels.push_back(
-        fab::fit_label(pieces.back(), chars, 3.0, 1.2, e.x_min + dim.slot_depth_mm + 1.0));
-    items.push_back({e.width(), e.height() + (labels.back().fits ? 0.0 : kLabelStrip_mm)});
-  }
-
-  // the notes: material, stick, joint, conventions
-  const std::vector<std::string> info = {
-      design.name + ": wings to laser-cut",
-      "Material: " + num(thickness_mm, 2) + " mm " + material + ", " + std::to_string(n) + " wing" +
-          (n == 1 ? "" : "s") + ", engraved face up = top face",
-      "Stick: cut a " + num(1000.0 * design.stick.diameter_m, 2) + " mm dowel to " +
-          num(1000.0 * design.stick.length_m, 1) + " mm; wings at " +
-          num(1000.0 * design.wing_height_m, 1) + " mm from its bottom end",
-      "Joint: print joint.stl (bore " + num(dim.bore_diameter_mm, 2) + " mm, slots " +
-          num(dim.slot_thickness_mm, 2) + " mm); push each wing in to its slot floor",
-      "Red hairline = cut, black = engrave. The square must measure 10 mm."};
+  WingPieces pieces = wing_pieces(design, dim);
+  const std::vector<std::string> info = sheet_notes(design, dim, material);
+  std::vector<fab::Item>& items = pieces.items;
   std::size_t info_chars = 0;
   for (const auto& line : info) info_chars = std::max(info_chars, line.size());
   items.push_back({0.55 * kInfoFont_mm * info_chars, 1.3 * kInfoFont_mm * info.size()});
   items.push_back({kCalibration_mm + 12.0, kCalibration_mm});
-
-  if (!fab::shelf_pack(items, margin, margin, sheet_w - 2 * margin, sheet_h - 2 * margin, gap)) {
-    double area = 0.0;
-    for (const auto& item : items) area += (item.width_mm + gap) * (item.height_mm + gap);
-    throw InputError("options.sheet_width_mm: the pieces do not fit on a " + num(sheet_w, 1) +
-                     " x " + num(sheet_h, 1) + " mm sheet (they need about " + num(area, 0) +
-                     " mm2 and each piece must fit across it); use a larger sheet");
-  }
+  place_on_sheet(items, sheet_w, sheet_h, margin, gap);
 
   std::ostringstream cut, engrave;
-  for (std::size_t j = 0; j < n; ++j) {
-    const fab::Item& it = items[j];
-    const double cut_area = std::abs(signed_area(pieces[j]));
-    const Wing& wing = design.wings[j];
-    const double design_area =
-        1e6 * wing.scale * wing.scale * std::abs(signed_area(wing.outline_m));
-    cut << "<path id=\"wing-" << j + 1 << "\" data-wing=\"" << j << "\" data-area-mm2=\""
-        << num(cut_area, 3) << "\" data-design-area-mm2=\"" << num(design_area, 3)
-        << "\" data-root-cut-mm=\"" << num(dim.root_cut_radius_mm, 4) << "\" d=\""
-        << fab::piece_path(pieces[j], it.x_mm, it.y_mm) << "\"/>\n";
-    engrave << fab::piece_label(pieces[j], labels[j], it.x_mm, it.y_mm, line1[j], line2[j]);
-  }
-  const fab::Item& notes = items[n];
-  for (std::size_t i = 0; i < info.size(); ++i) {
-    engrave << "<text x=\"" << num(notes.x_mm) << "\" y=\""
-            << num(notes.y_mm + (1.3 * i + 1.0) * kInfoFont_mm) << "\" font-size=\""
-            << num(kInfoFont_mm) << "\">" << fab::xml_escape(info[i]) << "</text>\n";
-  }
-  const fab::Item& square = items[n + 1];
-  const double sx = square.x_mm, sy = square.y_mm, s = kCalibration_mm;
-  cut << "<path id=\"calibration-square\" d=\"M " << num(sx) << ' ' << num(sy) << " L "
-      << num(sx + s) << ' ' << num(sy) << " L " << num(sx + s) << ' ' << num(sy + s) << " L "
-      << num(sx) << ' ' << num(sy + s) << " Z\"/>\n";
-  engrave << "<text x=\"" << num(sx + s + 1.5) << "\" y=\"" << num(sy + 0.5 * s + 1.0)
-          << "\" font-size=\"3\">10 mm</text>\n";
+  draw_pieces(design, dim, pieces, cut, engrave);
+  draw_notes(items[n], info, engrave);
+  draw_calibration_square(items[n + 1], cut, engrave);
 
   std::ostringstream svg;
-  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(sheet_w) << "mm\" height=\""
-      << num(sheet_h) << "mm\" viewBox=\"0 0 " << num(sheet_w) << ' ' << num(sheet_h) << "\">\n"
-      << "<title>" << fab::xml_escape(design.name) << ": wing patterns</title>\n"
+  svg << fab::laser_svg_start(sheet_w, sheet_h) << "<title>" << fab::xml_escape(design.name)
+      << ": wing patterns</title>\n"
       << "<desc>Units: mm, 1 user unit = 1 mm. Cut: red #FF0000 hairline (0.01 mm) paths. "
          "Engrave: black #000000 filled text, on the top face of each wing. Material: "
-      << num(thickness_mm, 2) << " mm " << fab::xml_escape(material) << ". Wing roots are cut at "
-      << num(dim.root_cut_radius_mm, 3)
+      << num(1000.0 * design.board.thickness_m, 2) << " mm " << fab::xml_escape(material)
+      << ". Wing roots are cut at " << num(dim.root_cut_radius_mm, 3)
       << " mm from the stick axis to seat on the joint's slot floors. If your laser software "
          "ignores text, convert it to paths first.</desc>\n"
-      << "<g id=\"cut\" fill=\"none\" stroke=\"#FF0000\" stroke-width=\"0.01\">\n"
-      << cut.str() << "</g>\n"
-      << "<g id=\"engrave\" fill=\"#000000\" stroke=\"none\" "
-         "font-family=\"Arial, Helvetica, sans-serif\">\n"
-      << engrave.str() << "</g>\n</svg>\n";
+      << fab::laser_svg_layers(cut.str(), engrave.str());
   return svg.str();
 }
 

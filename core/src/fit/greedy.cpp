@@ -30,6 +30,7 @@
 #include "bamboo/error.h"
 #include "bamboo/fit.h"
 #include "fit/replay.h"
+#include "numerics/nlopt_handle.h"
 
 namespace bamboo {
 namespace {
@@ -159,8 +160,7 @@ class Evaluator {
 
   void begin_stage(const std::string& name, const AeroModel& model, int budget_before) {
     model_ = model;
-    report_ = Progress{};
-    report_.stage = name;
+    stage_ = name;
     budget_before_ = budget_before;
     stage_evaluations = 0;
     best = std::numeric_limits<double>::infinity();
@@ -184,11 +184,10 @@ class Evaluator {
       best_x = x;
       best_misfits = std::move(misfits);
     }
-    report_.iteration = stage_evaluations;
-    report_.evaluations = evaluations_;
-    report_.cost = best;
-    report_.fraction = std::min(1.0, double(budget_before_ + stage_evaluations) / budget_total_);
-    if (!progress_.report(report_)) cancelled = true;
+    const double fraction =
+        std::min(1.0, double(budget_before_ + stage_evaluations) / budget_total_);
+    if (!progress_.report(stage_progress(stage_, stage_evaluations, evaluations_, best, fraction)))
+      cancelled = true;
     return c;
   }
 
@@ -206,7 +205,7 @@ class Evaluator {
   int budget_total_;
   int budget_before_ = 0;
   AeroModel model_;
-  Progress report_;
+  std::string stage_;
 };
 
 // A damped Gauss-Newton (Levenberg-Marquardt) step from x on the residuals of eq. 8, with a
@@ -261,27 +260,6 @@ std::vector<double> residual_start(Evaluator& ev, std::vector<double>& x,
   return steps;
 }
 
-// what COBYLA's callback needs
-struct CobylaData {
-  Evaluator* ev = nullptr;
-  nlopt_opt opt = nullptr;
-  std::exception_ptr error;
-};
-
-double objective(unsigned n, const double* x, double* /*gradient*/, void* data) {
-  CobylaData& d = *static_cast<CobylaData*>(data);
-  try {
-    const double cost = d.ev->cost(std::vector<double>(x, x + n));
-    if (d.ev->cancelled) nlopt_force_stop(d.opt);
-    return cost;
-  } catch (...) {
-    // never let an exception unwind through NLopt's C code
-    d.error = std::current_exception();
-    nlopt_force_stop(d.opt);
-    return kBadObjective;
-  }
-}
-
 int stage_budget(const FitOptions& options, int centers) {
   return std::max(options.min_evaluations_per_stage, options.evaluations_per_weight * 2 * centers);
 }
@@ -290,21 +268,17 @@ int start_budget(const FitOptions& options, int centers) {
   return options.residual_start ? 2 * centers + 1 + int(std::size(kDampings)) : 0;
 }
 
-}  // namespace
-
-FitResult fit_aero(const std::vector<RecordedFlight>& training, const FitOptions& options,
-                   ProgressSink& progress, const std::vector<RecordedFlight>& validation) {
+void check_fit_inputs(const std::vector<RecordedFlight>& training, const FitOptions& options) {
   if (training.empty()) throw InputError("flights: no training flights");
   if (options.centers < 1 || options.centers > 64)
     throw InputError("--centers: must be within 1..64");
   if (options.correct_prior && options.prior.kind != AeroModel::Kind::RevolvingPlate) {
     throw InputError("prior: must be a revolving-plate model");
   }
-  ReplaySet set(training, options);
-  std::unique_ptr<ReplaySet> held_out;
-  if (!validation.empty()) held_out = std::make_unique<ReplaySet>(validation, options);
+}
 
-  const DataRange range = data_range(set);
+// the RBF model the fit fills in, still without centres
+AeroModel model_to_fit(const FitOptions& options, const DataRange& range) {
   AeroModel model;
   model.kind = AeroModel::Kind::Rbf;
   model.name = "RBF fitted to recorded flights (bamboo fit)";
@@ -320,8 +294,67 @@ FitResult fit_aero(const std::vector<RecordedFlight>& training, const FitOptions
     model.reynolds_min = range.reynolds_min;  // the range the data covers
     model.reynolds_max = range.reynolds_max;
   }
-  const Grid grid = fit_grid(model);
+  return model;
+}
 
+// One stage's search over all weights x (the k-th centre's last): the residual start, then
+// COBYLA from the best point so far; the evaluator keeps the stage's best.
+void fit_stage_weights(Evaluator& ev, std::vector<double>& x, const FitOptions& options, int k) {
+  // the box: on a prior the drag weights are a correction of either sign (c_d is kept >= 0
+  // by the model); from zero they stay >= 0, so c_d >= 0 everywhere: the air never pushes a
+  // wing forward, the flight cannot gain energy from it and no replay runs away
+  const unsigned n = static_cast<unsigned>(x.size());
+  std::vector<double> lower(n, -options.weight_bound);
+  const std::vector<double> upper(n, options.weight_bound);
+  if (!options.correct_prior) {
+    for (unsigned i = 0; i < n; i += 2) lower[i] = 0.0;
+  }
+  std::vector<double> step(n, kOldWeightStepShare * options.initial_step);
+  step[n - 2] = step[n - 1] = options.initial_step;
+  if (options.residual_start) step = residual_start(ev, x, lower, upper, options.initial_step);
+  if (ev.cancelled) return;
+
+  NloptHandle opt(NLOPT_LN_COBYLA, n);
+  opt.set_bounds(lower, upper);
+  nlopt_set_initial_step(opt.get(), step.data());
+  nlopt_set_ftol_rel(opt.get(), options.tolerance);
+  nlopt_set_maxeval(opt.get(), stage_budget(options, k));
+  opt.set_min_objective([&](const double* u) {
+    const double cost = ev.cost(std::vector<double>(u, u + n));
+    if (ev.cancelled) opt.stop();
+    return cost;
+  });
+  std::vector<double> start = ev.best_x.empty() ? x : ev.best_x;
+  opt.optimize(start, nullptr);  // rethrows what a cost evaluation threw
+}
+
+// what a finished stage of k centres leaves: its misfits, and the held-out flights' under it
+FitStage stage_record(const Evaluator& ev, const AeroModel& model, int k, int evaluations,
+                      ReplaySet* held_out, const Grid& grid) {
+  FitStage record;
+  record.centers = k;
+  record.training_misfit = ev.best;
+  record.evaluations = evaluations;
+  record.model = model;
+  if (held_out) {
+    record.validation_misfit = total_misfit(
+        held_out->misfits(CoefficientTable(model, grid.alpha_intervals, grid.reynolds_intervals)));
+  }
+  return record;
+}
+
+}  // namespace
+
+FitResult fit_aero(const std::vector<RecordedFlight>& training, const FitOptions& options,
+                   ProgressSink& progress, const std::vector<RecordedFlight>& validation) {
+  check_fit_inputs(training, options);
+  ReplaySet set(training, options);
+  std::unique_ptr<ReplaySet> held_out;
+  if (!validation.empty()) held_out = std::make_unique<ReplaySet>(validation, options);
+
+  const DataRange range = data_range(set);
+  AeroModel model = model_to_fit(options, range);
+  const Grid grid = fit_grid(model);
   int budget_total = 0;
   for (int k = 1; k <= options.centers; ++k)
     budget_total += start_budget(options, k) + stage_budget(options, k);
@@ -341,38 +374,7 @@ FitResult fit_aero(const std::vector<RecordedFlight>& training, const FitOptions
     x.push_back(0.0);
     ev.begin_stage("centre " + std::to_string(k) + " of " + std::to_string(options.centers), model,
                    budget_before);
-
-    // the box: on a prior the drag weights are a correction of either sign (c_d is kept >= 0
-    // by the model); from zero they stay >= 0, so c_d >= 0 everywhere: the air never pushes a
-    // wing forward, the flight cannot gain energy from it and no replay runs away
-    const unsigned n = static_cast<unsigned>(x.size());
-    std::vector<double> lower(n, -options.weight_bound);
-    const std::vector<double> upper(n, options.weight_bound);
-    if (!options.correct_prior) {
-      for (unsigned i = 0; i < n; i += 2) lower[i] = 0.0;
-    }
-    std::vector<double> step(n, kOldWeightStepShare * options.initial_step);
-    step[n - 2] = step[n - 1] = options.initial_step;
-    if (options.residual_start) step = residual_start(ev, x, lower, upper, options.initial_step);
-
-    // COBYLA over all weights, from the best point so far
-    if (!ev.cancelled) {
-      nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, n);
-      nlopt_set_lower_bounds(opt, lower.data());
-      nlopt_set_upper_bounds(opt, upper.data());
-      nlopt_set_initial_step(opt, step.data());
-      nlopt_set_ftol_rel(opt, options.tolerance);
-      nlopt_set_maxeval(opt, stage_budget(options, k));
-      CobylaData data;
-      data.ev = &ev;
-      data.opt = opt;
-      nlopt_set_min_objective(opt, objective, &data);
-      double minimum = 0.0;
-      std::vector<double> start = ev.best_x.empty() ? x : ev.best_x;
-      nlopt_optimize(opt, start.data(), &minimum);
-      nlopt_destroy(opt);
-      if (data.error) std::rethrow_exception(data.error);
-    }
+    fit_stage_weights(ev, x, options, k);
     budget_before += start_budget(options, k) + stage_budget(options, k);
     if (ev.best_x.empty()) {  // cancelled before the first evaluation
       model.rbf.centers.pop_back();
@@ -384,16 +386,7 @@ FitResult fit_aero(const std::vector<RecordedFlight>& training, const FitOptions
     x = ev.best_x;
     misfits = ev.best_misfits;
     set_weights(model.rbf, x);
-    FitStage record;
-    record.centers = k;
-    record.training_misfit = ev.best;
-    record.evaluations = result.evaluations;
-    record.model = model;
-    if (held_out) {
-      record.validation_misfit = total_misfit(held_out->misfits(
-          CoefficientTable(model, grid.alpha_intervals, grid.reynolds_intervals)));
-    }
-    result.stages.push_back(record);
+    result.stages.push_back(stage_record(ev, model, k, result.evaluations, held_out.get(), grid));
     result.model = model;
     if (ev.cancelled) {
       result.cancelled = true;
