@@ -1,4 +1,4 @@
-// A valid design at the format's limits: 16 wings of 1000 outline points each (DESIGN.md
+// A valid design at the format's limits: 16 wings of 1000 outline points each (docs/formats.md
 // allows 16 wings and a file up to 1 MiB). It is what a traced photo or a finely drawn
 // stroke gives. The browser benchmark drags one of its wings; coarse_error.mjs flies it.
 import { newDesign } from '../../web/app/state/design-ops.mjs';
