@@ -155,6 +155,50 @@ function expose(parts, view3d) {
   app.ready = true;
 }
 
+// what the side panel and the launch control may do with the design
+function editsOf(history, commit) {
+  return {
+    committed: () => history.committed,
+    preview: (d) => history.preview(d),
+    commit,
+    selected: () => history.selected,
+    select: (index) => history.select(index),
+  };
+}
+
+// the 3D view, once loaded (or its problem, and the app goes on without it)
+function attachView3D(view3d, problem, live) {
+  if (problem) app.problems.push(problem);
+  live.setView3D(view3d);
+  app.view3dReady = true;
+}
+
+// every user action, with its button and key; opening files is one of them
+function mountActions({ bamboo, history, commit, editor }) {
+  const files = createFileOpening({ bamboo, history, commit, messages, editor, dataBase });
+  return bindActions(
+    createActions({
+      history,
+      commit,
+      messages,
+      editor,
+      openFile: files.pickFile,
+      openDesign: files.openDesign,
+    }),
+  );
+}
+
+// every change redraws; every recorded change is autosaved
+function followChanges(history, { myDesigns, actions, launch, guide, live }) {
+  history.onChange((design, kind) => {
+    if (kind !== 'preview' && kind !== 'select') myDesigns.save(history.committed);
+    actions.refresh();
+    launch.show(design);
+    guide.update();
+    live.request();
+  });
+}
+
 async function start() {
   // the editor is usable once the simulator and the graph are; the 3D view joins when loaded
   const view3dLoading = loadView3D($('view3d'));
@@ -186,27 +230,8 @@ async function start() {
 
   const actions = {};
   editor = mountEditor({ history, commit, actions });
-  const files = createFileOpening({ bamboo, history, commit, messages, editor, dataBase });
-  Object.assign(
-    actions,
-    bindActions(
-      createActions({
-        history,
-        commit,
-        messages,
-        editor,
-        openFile: files.pickFile,
-        openDesign: files.openDesign,
-      }),
-    ),
-  );
-  const edits = {
-    committed: () => history.committed,
-    preview: (d) => history.preview(d),
-    commit,
-    selected: () => history.selected,
-    select: (index) => history.select(index),
-  };
+  Object.assign(actions, mountActions({ bamboo, history, commit, editor }));
+  const edits = editsOf(history, commit);
   const panel = createPanel(edits);
   // Materials: the wake (default) or the paper's still air; a change flies every flight again
   const air = createAirChoice($('material-controls'), () => live.refresh());
@@ -239,14 +264,7 @@ async function start() {
   const launch = createLaunchControl($('launch-slot'), edits);
   const guide = mountHelp(history, firstVisit);
 
-  // every change redraws; every recorded change is autosaved
-  history.onChange((design, kind) => {
-    if (kind !== 'preview' && kind !== 'select') myDesigns.save(history.committed);
-    actions.refresh();
-    launch.show(design);
-    guide.update();
-    live.request();
-  });
+  followChanges(history, { myDesigns, actions, launch, guide, live });
   followLanguage({ fly, guide, launch, history, live });
   await openSharedLinks({ bamboo, myDesigns, messages });
   actions.refresh();
@@ -259,10 +277,8 @@ async function start() {
   );
 
   view3dLoading.then(({ view3d: loaded, problem }) => {
-    if (problem) app.problems.push(problem);
     view3d = loaded;
-    live.setView3D(loaded);
-    app.view3dReady = true;
+    attachView3D(loaded, problem, live);
   });
   document.body.dataset.ready = 'true';
   app.offline = registerOffline();

@@ -19,9 +19,8 @@ function plainWords(text) {
   return text.replace(/wings\[(\d+)\]/g, (_, i) => `wing ${Number(i) + 1}`);
 }
 
-/// parts: { slot (element), bamboo (may be null), history, messages }.
-/// Returns { open(), close(), run(kind) -> Promise } (kind: wings, joint, sheet, print).
-export function createExport({ slot, bamboo, history, messages }) {
+// the Export button and its (hidden) menu
+function menuButton() {
   const button = translated(el('button', { type: 'button', id: 'export' }), {
     text: 'export.button',
     title: 'export.buttonTitle',
@@ -32,6 +31,13 @@ export function createExport({ slot, bamboo, history, messages }) {
   const menu = el('div', { id: 'export-menu', className: 'export-menu', hidden: true });
   menu.setAttribute('role', 'menu');
   translated(menu, { 'aria-label': 'export.menu' });
+  return { button, menu };
+}
+
+/// parts: { slot (element), bamboo (may be null), history, messages }.
+/// Returns { open(), close(), run(kind) -> Promise } (kind: wings, joint, sheet, print).
+export function createExport({ slot, bamboo, history, messages }) {
+  const { button, menu } = menuButton();
 
   const kinds = ['wings', 'joint', 'sheet', 'print'];
   const items = kinds.map((kind) => {
@@ -94,30 +100,34 @@ export function createExport({ slot, bamboo, history, messages }) {
     button.setAttribute('aria-expanded', 'false');
   }
 
-  button.addEventListener('click', () => (menu.hidden ? open() : close()));
-  button.addEventListener('keydown', (event) => {
-    if (event.key === 'ArrowDown' || event.key === 'ArrowUp') {
-      event.preventDefault();
-      open(event.key === 'ArrowDown' ? 0 : items.length - 1);
-    }
-  });
-  menu.addEventListener('keydown', (event) => {
-    const at = items.indexOf(document.activeElement);
-    const moves = { ArrowDown: at + 1, ArrowUp: at - 1, Home: 0, End: items.length - 1 };
-    if (event.key in moves) {
-      event.preventDefault();
-      items[(moves[event.key] + items.length) % items.length].focus();
-    } else if (event.key === 'Escape') {
-      event.preventDefault();
-      close();
-      button.focus();
-    } else if (event.key === 'Tab') {
-      close();
-    }
-  });
-  document.addEventListener('pointerdown', (event) => {
-    if (!menu.hidden && !wrap.contains(event.target)) close();
-  });
+  // the menu opens from its button and is walked with the arrow keys (the ARIA menu pattern)
+  function listen() {
+    button.addEventListener('click', () => (menu.hidden ? open() : close()));
+    button.addEventListener('keydown', (event) => {
+      if (event.key === 'ArrowDown' || event.key === 'ArrowUp') {
+        event.preventDefault();
+        open(event.key === 'ArrowDown' ? 0 : items.length - 1);
+      }
+    });
+    menu.addEventListener('keydown', (event) => {
+      const at = items.indexOf(document.activeElement);
+      const moves = { ArrowDown: at + 1, ArrowUp: at - 1, Home: 0, End: items.length - 1 };
+      if (event.key in moves) {
+        event.preventDefault();
+        items[(moves[event.key] + items.length) % items.length].focus();
+      } else if (event.key === 'Escape') {
+        event.preventDefault();
+        close();
+        button.focus();
+      } else if (event.key === 'Tab') {
+        close();
+      }
+    });
+    document.addEventListener('pointerdown', (event) => {
+      if (!menu.hidden && !wrap.contains(event.target)) close();
+    });
+  }
+  listen();
 
   const baseName = (design) => fileNameFor(design).replace(/\.bamboo\.json$/, '');
 

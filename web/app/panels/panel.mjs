@@ -8,6 +8,79 @@ import { directionShown_deg } from '../geometry/top-view.mjs';
 import '../i18n/messages/panel.mjs';
 import { createNumberControl } from './number-control.mjs';
 
+// the controls' ranges and words (message keys), in the order they appear
+const kWingOptions = {
+  direction: {
+    label: 'panel.direction',
+    title: 'panel.directionTitle',
+    unit: 'units.deg',
+    min: 0,
+    max: 359,
+    step: 1,
+  },
+  angle: {
+    label: 'panel.tilt',
+    hint: 'panel.tiltHint',
+    title: 'panel.tiltTitle',
+    unit: 'units.deg',
+    min: -60,
+    max: 60,
+    step: 0.5,
+  },
+  scale: {
+    label: 'panel.size',
+    hint: 'panel.sizeHint',
+    title: 'panel.sizeTitle',
+    unit: 'units.percent',
+    min: 30,
+    max: 300,
+    step: 1,
+    toShown: (s) => s * 100,
+    fromShown: (p) => p / 100,
+  },
+};
+const kStickLength = { label: 'panel.stickLength', unit: 'units.mm', min: 40, max: 400, step: 1 };
+const kWingHeight = {
+  label: 'panel.wingHeight',
+  hint: 'panel.wingHeightHint',
+  unit: 'units.mm',
+  min: 1,
+  max: 200,
+  step: 1,
+};
+const kMaterials = {
+  stickDiameter: [
+    ['stick', 'diameter_mm'],
+    {
+      label: 'panel.stickThickness',
+      hint: 'panel.stickThicknessHint',
+      unit: 'units.mm',
+      min: 1,
+      max: 12,
+      step: 0.1,
+    },
+  ],
+  stickDensity: [
+    ['stick', 'density_kg_m3'],
+    { label: 'panel.stickDensity', unit: 'units.density', min: 100, max: 1500, step: 10 },
+  ],
+  boardThickness: [
+    ['board', 'thickness_mm'],
+    { label: 'panel.boardThickness', unit: 'units.mm', min: 0.2, max: 10, step: 0.1 },
+  ],
+  boardDensity: [
+    ['board', 'density_kg_m3'],
+    {
+      label: 'panel.boardDensity',
+      hint: 'panel.boardDensityHint',
+      unit: 'units.density',
+      min: 20,
+      max: 1500,
+      step: 5,
+    },
+  ],
+};
+
 /// `app`: committed() -> design, preview(design), commit(design), selected() -> the chosen
 /// wing or -1, select(index). Its buttons (copy, delete, repeat) are actions (actions.mjs).
 export function createPanel(app) {
@@ -30,38 +103,9 @@ export function createPanel(app) {
     });
 
   const wing = {
-    direction: wingControl('mounting_direction_deg', {
-      label: 'panel.direction',
-      title: 'panel.directionTitle',
-      unit: 'units.deg',
-      min: 0,
-      max: 359,
-      step: 1,
-    }),
-    angle: wingControl('mounting_angle_deg', {
-      label: 'panel.tilt',
-      hint: 'panel.tiltHint',
-      title: 'panel.tiltTitle',
-      unit: 'units.deg',
-      min: -60,
-      max: 60,
-      step: 0.5,
-    }),
-    scale: wingControl(
-      'scale',
-      {
-        label: 'panel.size',
-        hint: 'panel.sizeHint',
-        title: 'panel.sizeTitle',
-        unit: 'units.percent',
-        min: 30,
-        max: 300,
-        step: 1,
-        toShown: (s) => s * 100,
-        fromShown: (p) => p / 100,
-      },
-      (d, v) => setScaleOfCopies(d, app.selected(), v),
-    ),
+    direction: wingControl('mounting_direction_deg', kWingOptions.direction),
+    angle: wingControl('mounting_angle_deg', kWingOptions.angle),
+    scale: wingControl('scale', kWingOptions.scale, (d, v) => setScaleOfCopies(d, app.selected(), v)),
   };
 
   // a shorter stick takes the wings down with it, so the design stays valid
@@ -71,59 +115,15 @@ export function createPanel(app) {
     return out;
   };
   const copter = {
-    length: fieldControl(
-      $('copter-controls'),
-      ['stick', 'length_mm'],
-      {
-        label: 'panel.stickLength',
-        unit: 'units.mm',
-        min: 40,
-        max: 400,
-        step: 1,
-      },
-      setStickLength,
-    ),
-    height: fieldControl($('copter-controls'), ['wing_height_mm'], {
-      label: 'panel.wingHeight',
-      hint: 'panel.wingHeightHint',
-      unit: 'units.mm',
-      min: 1,
-      max: 200,
-      step: 1,
-    }),
+    length: fieldControl($('copter-controls'), ['stick', 'length_mm'], kStickLength, setStickLength),
+    height: fieldControl($('copter-controls'), ['wing_height_mm'], kWingHeight),
   };
-  const materials = {
-    stickDiameter: fieldControl($('material-controls'), ['stick', 'diameter_mm'], {
-      label: 'panel.stickThickness',
-      hint: 'panel.stickThicknessHint',
-      unit: 'units.mm',
-      min: 1,
-      max: 12,
-      step: 0.1,
-    }),
-    stickDensity: fieldControl($('material-controls'), ['stick', 'density_kg_m3'], {
-      label: 'panel.stickDensity',
-      unit: 'units.density',
-      min: 100,
-      max: 1500,
-      step: 10,
-    }),
-    boardThickness: fieldControl($('material-controls'), ['board', 'thickness_mm'], {
-      label: 'panel.boardThickness',
-      unit: 'units.mm',
-      min: 0.2,
-      max: 10,
-      step: 0.1,
-    }),
-    boardDensity: fieldControl($('material-controls'), ['board', 'density_kg_m3'], {
-      label: 'panel.boardDensity',
-      hint: 'panel.boardDensityHint',
-      unit: 'units.density',
-      min: 20,
-      max: 1500,
-      step: 5,
-    }),
-  };
+  const materials = Object.fromEntries(
+    Object.entries(kMaterials).map(([name, [path, options]]) => [
+      name,
+      fieldControl($('material-controls'), path, options),
+    ]),
+  );
 
   const nameInput = $('design-name');
   nameInput.addEventListener('change', () => {

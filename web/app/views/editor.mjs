@@ -114,7 +114,7 @@ export function createEditor(canvas, handlers) {
     };
   }
 
-  canvas.addEventListener('pointerdown', (event) => {
+  function startPointer(event) {
     if (!state.design) return;
     canvas.focus({ preventScroll: true });
     const at = local(event);
@@ -149,9 +149,10 @@ export function createEditor(canvas, handlers) {
     }
     gesture = { kind: 'stroke', start: at };
     stroke = [view.toTop(at)];
-  });
+  }
+  canvas.addEventListener('pointerdown', startPointer);
 
-  canvas.addEventListener('pointermove', (event) => {
+  function movePointer(event) {
     const at = local(event);
     if (!pointers.has(event.pointerId)) {
       if (!gesture && event.pointerType === 'mouse')
@@ -185,7 +186,8 @@ export function createEditor(canvas, handlers) {
       const turn = angleOfTop(view.toTop(at)) - gesture.startAngle;
       handlers.onDirectionPreview(gesture.index, Math.round(wrapDeg(gesture.startPhi + turn) * 10) / 10);
     }
-  });
+  }
+  canvas.addEventListener('pointermove', movePointer);
 
   function endPointer(event, cancelled) {
     if (!pointers.has(event.pointerId)) return;

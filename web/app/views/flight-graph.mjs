@@ -144,25 +144,7 @@ function drawFlights(ctx, w, h, flights) {
   const plot = { x0: kPad.left, x1: w - kPad.right, y0: top, y1: h - kPad.bottom };
   if (plot.x1 - plot.x0 < 40 || plot.y1 - plot.y0 < 40) return;
 
-  // data ranges over every flight; the ground (0 m) and zero spin are always shown
-  let tMax = 0.5;
-  let hMax = 0.5;
-  let hMin = 0;
-  let sMax = 10;
-  let sMin = 0;
-  for (const { result } of flights) {
-    const n = result.t.length;
-    if (n === 0) continue;
-    tMax = Math.max(tMax, result.t[n - 1]);
-    for (let i = 0; i < n; i++) {
-      const y = result.height_m[i];
-      const s = result.spin_rad_s[i];
-      if (y > hMax) hMax = y;
-      if (y < hMin) hMin = y;
-      if (s > sMax) sMax = s;
-      if (s < sMin) sMin = s;
-    }
-  }
+  const { tMax, hMax, hMin, sMax, sMin } = dataRanges(flights);
   const rows = Math.max(2, Math.min(6, Math.floor((plot.y1 - plot.y0) / 36)));
   const cols = Math.max(2, Math.min(10, Math.floor((plot.x1 - plot.x0) / 70)));
   const tStep = niceStep(tMax, cols);
@@ -189,29 +171,7 @@ function drawFlights(ctx, w, h, flights) {
   ctx.beginPath();
   ctx.rect(plot.x0, plot.y0 - 4, plot.x1 - plot.x0, plot.y1 - plot.y0 + 8);
   ctx.clip();
-  // faint flights first so the bold one sits on top
-  for (let pass = 0; pass < 2; pass++) {
-    for (let i = 0; i < flights.length; i++) {
-      const f = flights[i];
-      const faint = f.dashed || i !== primary;
-      if ((pass === 0) !== faint) continue;
-      const alpha = faint ? kFaintAlpha : f.pending ? kPendingAlpha : 1;
-      const { t: ts, spin_rad_s: spin, height_m: height } = f.result;
-      // solid while the model holds, then dashed and fainter to the ground
-      const rough = roughFrom_s(f.result);
-      const split = rough === null ? ts.length : Math.max(1, sampleAtOrAfter(ts, rough));
-      for (const [from, to, dash, a] of [
-        [0, split, f.dashed ? [6, 4] : [], alpha],
-        [split - 1, ts.length, kRoughDash, alpha * kFaintAlpha],
-      ]) {
-        if (to - from < 2) continue;
-        ctx.globalAlpha = a;
-        ctx.setLineDash(dash);
-        strokeSeries(ctx, ts, spin, X, YS, kSpinColor, faint ? 1.5 : 2, from, to);
-        strokeSeries(ctx, ts, height, X, YH, f.color ?? kHeightColor, faint ? 2 : 3, from, to);
-      }
-    }
-  }
+  drawSeries(ctx, flights, primary, X, YH, YS);
   ctx.setLineDash([]);
   ctx.globalAlpha = 1;
   const roughMain = roughFrom_s(flights[primary].result);
@@ -244,6 +204,55 @@ function drawFlights(ctx, w, h, flights) {
 }
 
 // --- pieces -------------------------------------------------------------------------------
+
+// data ranges over every flight; the ground (0 m) and zero spin are always shown
+function dataRanges(flights) {
+  let tMax = 0.5;
+  let hMax = 0.5;
+  let hMin = 0;
+  let sMax = 10;
+  let sMin = 0;
+  for (const { result } of flights) {
+    const n = result.t.length;
+    if (n === 0) continue;
+    tMax = Math.max(tMax, result.t[n - 1]);
+    for (let i = 0; i < n; i++) {
+      const y = result.height_m[i];
+      const s = result.spin_rad_s[i];
+      if (y > hMax) hMax = y;
+      if (y < hMin) hMin = y;
+      if (s > sMax) sMax = s;
+      if (s < sMin) sMin = s;
+    }
+  }
+  return { tMax, hMax, hMin, sMax, sMin };
+}
+
+// every flight's spin and height; faint flights first so the bold one sits on top
+function drawSeries(ctx, flights, primary, X, YH, YS) {
+  for (let pass = 0; pass < 2; pass++) {
+    for (let i = 0; i < flights.length; i++) {
+      const f = flights[i];
+      const faint = f.dashed || i !== primary;
+      if ((pass === 0) !== faint) continue;
+      const alpha = faint ? kFaintAlpha : f.pending ? kPendingAlpha : 1;
+      const { t: ts, spin_rad_s: spin, height_m: height } = f.result;
+      // solid while the model holds, then dashed and fainter to the ground
+      const rough = roughFrom_s(f.result);
+      const split = rough === null ? ts.length : Math.max(1, sampleAtOrAfter(ts, rough));
+      for (const [from, to, dash, a] of [
+        [0, split, f.dashed ? [6, 4] : [], alpha],
+        [split - 1, ts.length, kRoughDash, alpha * kFaintAlpha],
+      ]) {
+        if (to - from < 2) continue;
+        ctx.globalAlpha = a;
+        ctx.setLineDash(dash);
+        strokeSeries(ctx, ts, spin, X, YS, kSpinColor, faint ? 1.5 : 2, from, to);
+        strokeSeries(ctx, ts, height, X, YH, f.color ?? kHeightColor, faint ? 2 : 3, from, to);
+      }
+    }
+  }
+}
 
 function drawAxes(ctx, plot, ax, steps, X, YH, YS) {
   ctx.lineWidth = 1;

@@ -27,25 +27,18 @@ const kFloorSize_m = 40;
 const kMinFlightView_m = 0.6;
 const kSpinDiscMin_rad_s = 20; // below this the rotor disc fades out
 
-/// A three.js view in `container`: { setDesign(design, massProps), playFlight(result),
-/// stopFlight(), isPlaying(), dispose(), stats }. stats.wingGeometries counts the wing meshes
-/// built: a drag that only turns or tilts a wing moves its mesh and builds none.
-export function createView3D(container) {
-  let renderer;
-  try {
-    renderer = new THREE.WebGLRenderer({ antialias: true });
-  } catch (err) {
-    translated(container, { text: 'app.noWebGL' });
-    console.warn('view3d:', err);
-    return { setDesign() {}, playFlight() {}, stopFlight() {}, isPlaying: () => false, dispose() {} };
-  }
+// the renderer's canvas fills `container` and takes every touch (the orbit controls')
+function attachRenderer(renderer, container) {
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.domElement.style.display = 'block';
   renderer.domElement.style.width = '100%';
   renderer.domElement.style.height = '100%';
   renderer.domElement.style.touchAction = 'none';
   container.appendChild(renderer.domElement);
+}
 
+// the sky, the light, the floor and the copter's shadow on it
+function createScene(renderer) {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xeef4fa);
   scene.fog = new THREE.Fog(0xeef4fa, 5, 30); // the floor fades into the sky far away
@@ -73,20 +66,37 @@ export function createView3D(container) {
   shadow.rotation.x = -Math.PI / 2;
   shadow.renderOrder = -1;
   scene.add(floor, shadow);
+  return { scene, floor, floorTexture, shadow };
+}
 
+// the camera, orbiting its target above the floor
+function createCamera(renderer) {
   const camera = new THREE.PerspectiveCamera(40, 1, 0.005, 100);
   camera.position.set(0.35, 0.3, 0.45);
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.maxPolarAngle = Math.PI * 0.495;
   controls.minDistance = 0.05;
   controls.maxDistance = 20;
+  return { camera, controls };
+}
 
-  // copter: body (placed at position, rotated by q) > model (shifted by -com) > parts
-  const body = new THREE.Group();
-  const model = new THREE.Group();
-  body.add(model);
-  scene.add(body);
-  const materials = {
+// a played flight's trail and the cross where it failed, hidden until a flight plays
+function createFlightMarks(scene, materials) {
+  const trailGeometry = new THREE.BufferGeometry();
+  const trail = new THREE.Line(trailGeometry, materials.trail);
+  trail.frustumCulled = false;
+  trail.visible = false;
+  scene.add(trail);
+  const marker = new THREE.Sprite(materials.marker);
+  marker.scale.set(kMarkerSize, kMarkerSize, 1);
+  marker.renderOrder = 10;
+  marker.visible = false;
+  scene.add(marker);
+  return { trailGeometry, trail, marker };
+}
+
+function copterMaterials() {
+  return {
     stick: new THREE.MeshStandardMaterial({ color: kStickColor, roughness: 0.7 }),
     wing: new THREE.MeshStandardMaterial({ color: kWingColor, roughness: 0.85, side: THREE.DoubleSide }),
     com: new THREE.MeshStandardMaterial({ color: kComColor, roughness: 0.4 }),
@@ -100,6 +110,31 @@ export function createView3D(container) {
     trail: new THREE.LineBasicMaterial({ color: kTrailColor }),
     marker: new THREE.SpriteMaterial({ map: crossTexture(), depthTest: false, sizeAttenuation: false }),
   };
+}
+
+/// A three.js view in `container`: { setDesign(design, massProps), playFlight(result),
+/// stopFlight(), isPlaying(), dispose(), stats }. stats.wingGeometries counts the wing meshes
+/// built: a drag that only turns or tilts a wing moves its mesh and builds none.
+export function createView3D(container) {
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({ antialias: true });
+  } catch (err) {
+    translated(container, { text: 'app.noWebGL' });
+    console.warn('view3d:', err);
+    return { setDesign() {}, playFlight() {}, stopFlight() {}, isPlaying: () => false, dispose() {} };
+  }
+  attachRenderer(renderer, container);
+  const { scene, floor, floorTexture, shadow } = createScene(renderer);
+
+  const { camera, controls } = createCamera(renderer);
+
+  // copter: body (placed at position, rotated by q) > model (shifted by -com) > parts
+  const body = new THREE.Group();
+  const model = new THREE.Group();
+  body.add(model);
+  scene.add(body);
+  const materials = copterMaterials();
   const comSphere = new THREE.Mesh(new THREE.SphereGeometry(kComRadius_m, 20, 12), materials.com);
   const spinDisc = new THREE.Mesh(new THREE.RingGeometry(0.003, 1, 48), materials.disc);
   spinDisc.rotation.x = -Math.PI / 2;
@@ -113,16 +148,7 @@ export function createView3D(container) {
   let shadowRadius_m = 0.08;
 
   // flight playback state
-  const trailGeometry = new THREE.BufferGeometry();
-  const trail = new THREE.Line(trailGeometry, materials.trail);
-  trail.frustumCulled = false;
-  trail.visible = false;
-  scene.add(trail);
-  const marker = new THREE.Sprite(materials.marker);
-  marker.scale.set(kMarkerSize, kMarkerSize, 1);
-  marker.renderOrder = 10;
-  marker.visible = false;
-  scene.add(marker);
+  const { trailGeometry, trail, marker } = createFlightMarks(scene, materials);
   let flight = null; // { result, startMs, cursor, trailEnd }
   let frameRequest = 0;
   const qa = new THREE.Quaternion();

@@ -20,29 +20,8 @@ const kExampleFile = 'flights/synthetic.flights.json';
 const kDefaultLaunch_m = 1.5;
 const kMaxLaunch_m = 100;
 
-/// parts: { before (the element the panel goes in front of), bamboo, history, messages,
-/// calibrate (its loadText), dataBase }. Returns { dialog, store, stopwatch, tap(), onFit(result), toCalibrate() }.
-export function createMeasure({ before, bamboo, history, messages, calibrate, dataBase }) {
-  const store = loadMeasureStore();
-  const predictions = createPredictions(bamboo);
-  const stopwatch = createStopwatch();
-  const keep = () => {
-    if (!saveMeasureStore(store)) messages.problem(t('measure.store.failed'));
-  };
-
-  const dialog = createMeasureDialog({
-    design: () => history.committed,
-    messages,
-    onSave(flight) {
-      store.measured.push({ id: newEntryId(), ...flight });
-      keep();
-      showMeasured();
-      dialog.close();
-      messages.note(t('measure.saved', { name: flight.name, count: flight.snapshots.length }));
-    },
-  });
-
-  // --- the panel ------------------------------------------------------------------------------
+// the panel's markup: the video, the flight log and its chart, the measured flights
+function panelControls() {
   const section = el('section', { className: 'panel-group measure-panel', id: 'measure-panel' });
   section.setAttribute('aria-labelledby', 'measure-title');
   const openVideo = translated(el('button', { type: 'button', id: 'measure-video' }), {
@@ -106,6 +85,48 @@ export function createMeasure({ before, bamboo, history, messages, calibrate, da
     exampleLabel,
     row(toCalibrateButton, exportFlights),
   );
+  return {
+    section,
+    openVideo,
+    launch,
+    tapButton,
+    last,
+    log,
+    chartCanvas,
+    exportLog,
+    measured,
+    withExample,
+    toCalibrateButton,
+    exportFlights,
+  };
+}
+
+/// parts: { before (the element the panel goes in front of), bamboo, history, messages,
+/// calibrate (its loadText), dataBase }. Returns { dialog, store, stopwatch, tap(), onFit(result), toCalibrate() }.
+export function createMeasure({ before, bamboo, history, messages, calibrate, dataBase }) {
+  const store = loadMeasureStore();
+  const predictions = createPredictions(bamboo);
+  const stopwatch = createStopwatch();
+  const keep = () => {
+    if (!saveMeasureStore(store)) messages.problem(t('measure.store.failed'));
+  };
+
+  const dialog = createMeasureDialog({
+    design: () => history.committed,
+    messages,
+    onSave(flight) {
+      store.measured.push({ id: newEntryId(), ...flight });
+      keep();
+      showMeasured();
+      dialog.close();
+      messages.note(t('measure.saved', { name: flight.name, count: flight.snapshots.length }));
+    },
+  });
+
+  // --- the panel ------------------------------------------------------------------------------
+  const controls = panelControls();
+  const { section, openVideo, launch, tapButton, last, log, chartCanvas } = controls;
+  const { exportLog, measured, withExample, toCalibrateButton, exportFlights } = controls;
   before.before(section);
   const chart = createLogChart(chartCanvas);
 
