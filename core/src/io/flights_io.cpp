@@ -105,17 +105,9 @@ class DesignCache {
     } catch (const InputError& e) {
       throw InputError(field + ": " + e.what());
     }
-    return designs_.emplace(file_path, parse(text, field + " (" + file_path + ")")).first->second;
-  }
-
-  static Design parse(const std::string& text, const std::string& field) {
-    try {
-      Design design = read_design_json(text);
-      validate_design(design);
-      return design;
-    } catch (const InputError& e) {
-      throw InputError(field + ": " + e.what());
-    }
+    return designs_
+        .emplace(file_path, json_read::nested_design(text, field + " (" + file_path + ")"))
+        .first->second;
   }
 
  private:
@@ -147,7 +139,7 @@ RecordedFlight read_flight(const Json& value, const std::string& path, DesignCac
     flight.design_path = design.get<std::string>();
     flight.design = designs.by_path(flight.design_path, path + ".design");
   } else if (design.is_object()) {
-    flight.design = DesignCache::parse(design.dump(), path + ".design");
+    flight.design = json_read::nested_design(design.dump(), path + ".design");
   } else {
     throw InputError(path + ".design: expected a path or an embedded design, got " +
                      type_name(design));

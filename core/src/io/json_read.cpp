@@ -164,4 +164,14 @@ std::string text_member(const Json& object, const std::string& key, const std::s
   return value;
 }
 
+Design nested_design(const std::string& text, const std::string& path) {
+  try {
+    Design design = read_design_json(text);
+    validate_design(design);
+    return design;
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
 }  // namespace bamboo::json_read

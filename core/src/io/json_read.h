@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bamboo/design.h"
+
 namespace bamboo::json_read {
 
 using Json = nlohmann::ordered_json;
@@ -55,5 +57,9 @@ double optional_number(const Json& object, const std::string& key, const std::st
 /// object[key] as a string of at most max_bytes, or `fallback` when absent.
 std::string text_member(const Json& object, const std::string& key, const std::string& path,
                         const std::string& fallback, std::size_t max_bytes = 200);
+
+/// A design file's text read and validated (validate_design), for a file that names or embeds
+/// designs; errors start with `path`, the field that holds it.
+Design nested_design(const std::string& text, const std::string& path);
 
 }  // namespace bamboo::json_read

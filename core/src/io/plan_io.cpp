@@ -37,13 +37,7 @@ Design read_plan_design(const Json& value, const std::string& path, const Design
   } else {
     throw InputError(path + ": expected a path or an embedded design, got " + type_name(value));
   }
-  try {
-    Design design = read_design_json(text);
-    validate_design(design);
-    return design;
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
+  return json_read::nested_design(text, path);
 }
 
 AeroModel read_reference_aero(const Json& root, const DesignResolver& resolve,
