@@ -46,12 +46,6 @@ void check_nesting(const std::string& text) {
 
 }  // namespace
 
-std::string format_number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
-
 const char* type_name(const Json& value) {
   return value.is_number() ? "number" : value.type_name();
 }
@@ -116,6 +110,10 @@ const Json& member(const Json& object, const std::string& key, const std::string
   return *it;
 }
 
+const Json& required_member(const Json& object, const std::string& key, const std::string& path) {
+  return member(object, key, field(path, key));
+}
+
 const Json& object_member(const Json& object, const std::string& key, const std::string& path) {
   const Json& value = member(object, key, path);
   if (!value.is_object()) throw InputError(path + ": expected an object, got " + type_name(value));
@@ -177,6 +175,16 @@ std::string text_member(const Json& object, const std::string& key, const std::s
   if (value.size() > max_bytes)
     throw InputError(where + ": longer than " + std::to_string(max_bytes) + " bytes");
   return value;
+}
+
+Design nested_design(const std::string& text, const std::string& path) {
+  try {
+    Design design = read_design_json(text);
+    validate_design(design);
+    return design;
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
 }
 
 }  // namespace bamboo::json_read

@@ -5,12 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bamboo/design.h"
+
 namespace bamboo::json_read {
 
 using Json = nlohmann::ordered_json;
-
-/// "%.10g": numbers as they appear in error messages.
-std::string format_number(double x);
 
 /// "number" for any numeric kind, else nlohmann's type name ("string", "null", ...).
 const char* type_name(const Json& value);
@@ -25,6 +24,10 @@ Json parse(const std::string& text);
 
 /// object[key], or InputError "path: missing".
 const Json& member(const Json& object, const std::string& key, const std::string& path);
+
+/// object[key], or InputError "path.key: missing"; `path` is the object's own path, like the
+/// field readers below.
+const Json& required_member(const Json& object, const std::string& key, const std::string& path);
 
 /// object[key] that must be an object.
 const Json& object_member(const Json& object, const std::string& key, const std::string& path);
@@ -54,5 +57,9 @@ double optional_number(const Json& object, const std::string& key, const std::st
 /// object[key] as a string of at most max_bytes, or `fallback` when absent.
 std::string text_member(const Json& object, const std::string& key, const std::string& path,
                         const std::string& fallback, std::size_t max_bytes = 200);
+
+/// A design file's text read and validated (validate_design), for a file that names or embeds
+/// designs; errors start with `path`, the field that holds it.
+Design nested_design(const std::string& text, const std::string& path);
 
 }  // namespace bamboo::json_read

@@ -85,33 +85,38 @@ function panelMarkup() {
       el('span', { id: 'calibrate-stage', 'aria-live': 'polite' }),
       button('cancel', 'calibrate.cancel'),
     ]),
-    el('div', { className: 'calibrate-result', id: 'calibrate-result', hidden: true }, [
-      el('table', { className: 'calibrate-table', id: 'calibrate-summary' }, [
-        el('caption', { 'data-i18n': 'calibrate.tableCaption' }),
-        el('thead', {}, [
-          el('tr', {}, [
-            el('td'),
-            el('th', { scope: 'col', 'data-i18n': 'calibrate.standardAir' }),
-            el('th', { scope: 'col', 'data-i18n': 'calibrate.learnedAir' }),
-          ]),
-        ]),
-        el('tbody'),
-      ]),
-      el('label', {
-        className: 'calibrate-pick',
-        htmlFor: 'calibrate-flight',
-        'data-i18n': 'calibrate.pick',
-      }),
-      el('select', { id: 'calibrate-flight' }),
-      el('canvas', { id: 'calibrate-chart', role: 'img' }),
-      el('fieldset', { className: 'calibrate-model' }, [
-        el('legend', { 'data-i18n': 'calibrate.modelLegend' }),
-        modelChoice('standard', 'calibrate.modelStandard'),
-        modelChoice('learned', 'calibrate.modelLearned'),
-      ]),
-      button('download', 'calibrate.download', { 'data-i18n-title': 'calibrate.downloadTitle' }),
-    ]),
+    resultMarkup(),
   ];
+}
+
+// the result: the comparison table, a flight's chart, the model in use and the download
+function resultMarkup() {
+  return el('div', { className: 'calibrate-result', id: 'calibrate-result', hidden: true }, [
+    el('table', { className: 'calibrate-table', id: 'calibrate-summary' }, [
+      el('caption', { 'data-i18n': 'calibrate.tableCaption' }),
+      el('thead', {}, [
+        el('tr', {}, [
+          el('td'),
+          el('th', { scope: 'col', 'data-i18n': 'calibrate.standardAir' }),
+          el('th', { scope: 'col', 'data-i18n': 'calibrate.learnedAir' }),
+        ]),
+      ]),
+      el('tbody'),
+    ]),
+    el('label', {
+      className: 'calibrate-pick',
+      htmlFor: 'calibrate-flight',
+      'data-i18n': 'calibrate.pick',
+    }),
+    el('select', { id: 'calibrate-flight' }),
+    el('canvas', { id: 'calibrate-chart', role: 'img' }),
+    el('fieldset', { className: 'calibrate-model' }, [
+      el('legend', { 'data-i18n': 'calibrate.modelLegend' }),
+      modelChoice('standard', 'calibrate.modelStandard'),
+      modelChoice('learned', 'calibrate.modelLearned'),
+    ]),
+    button('download', 'calibrate.download', { 'data-i18n-title': 'calibrate.downloadTitle' }),
+  ]);
 }
 
 // root-mean-square difference between simulated and measured values after the first snapshot
@@ -166,7 +171,7 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
   const $ = (id) => slot.querySelector(`#calibrate-${id}`);
   const chart = createCalibrateChart($('chart'));
   const state = { loaded: null, result: null, using: 'standard', running: false };
-  let run = null; // { centers, cancel: Int32Array | null, started_ms } while a fit is under way
+  let run = null; // { centers, started_ms } while a fit is under way
 
   // --- loading --------------------------------------------------------------------------
 
@@ -248,36 +253,28 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
   }
 
   function fail(text) {
-    jobs.discard();
     run = null;
     showRunning(false);
     messages.problem(t('calibrate.failed'), [], text);
   }
 
-  function onMessage(reply) {
-    if (!run) return;
-    if (reply.type === 'progress') {
-      $('progress').value = reply.fraction;
-      if (!run.cancel || Atomics.load(run.cancel, 0) === 0) {
-        $('stage').textContent = t('calibrate.stage', {
-          part: reply.centers,
-          parts: run.centers,
-          tries: reply.evaluations,
-          error: reply.misfit.toPrecision(2),
-        });
-      }
-    } else if (reply.type === 'done') {
-      finished(reply);
-    } else if (reply.type === 'error') {
-      fail(reply.message);
-    }
+  function showProgress(reply) {
+    $('progress').value = reply.fraction;
+    if (jobs.stopping) return; // "stopping" stays until the best model so far arrives
+    $('stage').textContent = t('calibrate.stage', {
+      part: reply.centers,
+      parts: run.centers,
+      tries: reply.evaluations,
+      error: reply.misfit.toPrecision(2),
+    });
   }
 
-  // a worker that dies mid-fit is noticed (worker-lifecycle.mjs) and the panel comes back
+  // a worker that fails or dies mid-fit is noticed (worker-lifecycle.mjs) and the panel comes back
   const jobs = createWorkerLifecycle({
     url: new URL('../../worker/fit-worker.mjs', import.meta.url),
-    onMessage,
-    onDead: fail,
+    onProgress: showProgress,
+    onDone: finished,
+    onFail: fail,
   });
 
   function start() {
@@ -287,31 +284,21 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
       messages.problem(t('calibrate.detailRange', { max: kMaxCenters }));
       return;
     }
-    run = {
-      centers,
-      cancel: globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null,
-      started_ms: performance.now(),
-    };
+    run = { centers, started_ms: performance.now() };
     showRunning(true);
     $('stage').textContent = t('calibrate.starting');
     const { text, csv, designs } = state.loaded;
-    try {
-      jobs.post({ type: 'fit', flights: text, csv, designs, centers, cancel: run.cancel });
-    } catch (err) {
-      fail(messageOf(err));
-    }
+    jobs.start({ type: 'fit', flights: text, csv, designs, centers });
   }
 
   function cancel() {
     if (!run) return;
-    if (run.cancel) {
+    if (jobs.cancel()) {
       // the worker stops at its next try and sends the best model so far
-      Atomics.store(run.cancel, 0, 1);
       $('cancel').disabled = true;
       $('stage').textContent = t('calibrate.stopping');
       return;
     }
-    jobs.discard();
     run = null;
     showRunning(false);
     messages.note(t('calibrate.stopped'));
@@ -321,7 +308,6 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
 
   function finished(result) {
     const seconds = (performance.now() - run.started_ms) / 1000;
-    jobs.idle();
     run = null;
     showRunning(false);
     state.result = { ...result, seconds };
@@ -379,51 +365,58 @@ export function createCalibrate({ slot, bamboo, messages, dataBase, onAeroChange
     }
   }
 
-  $('example').addEventListener('click', loadExample);
-  $('open').addEventListener('click', () => $('file').click());
-  $('file').addEventListener('change', async (event) => {
-    const files = [...event.target.files];
-    event.target.value = '';
-    if (files.length) await loadPicked(files);
-  });
-  $('start').addEventListener('click', start);
-  $('cancel').addEventListener('click', cancel);
-  $('flight').addEventListener('change', showFlight);
-  for (const radio of slot.querySelectorAll('input[name=calibrate-model]')) {
-    radio.addEventListener('change', () => {
-      if (radio.checked) useModel(radio.value);
+  // every control answers its own events
+  function listen() {
+    $('example').addEventListener('click', loadExample);
+    $('open').addEventListener('click', () => $('file').click());
+    $('file').addEventListener('change', async (event) => {
+      const files = [...event.target.files];
+      event.target.value = '';
+      if (files.length) await loadPicked(files);
     });
-  }
-  $('download').addEventListener('click', () => {
-    download('learned-air.aero.json', state.result.aero + '\n');
-    messages.note(t('app.saved', { file: 'learned-air.aero.json' }));
-  });
+    $('start').addEventListener('click', start);
+    $('cancel').addEventListener('click', cancel);
+    $('flight').addEventListener('change', showFlight);
+    for (const radio of slot.querySelectorAll('input[name=calibrate-model]')) {
+      radio.addEventListener('change', () => {
+        if (radio.checked) useModel(radio.value);
+      });
+    }
+    $('download').addEventListener('click', () => {
+      download('learned-air.aero.json', state.result.aero + '\n');
+      messages.note(t('app.saved', { file: 'learned-air.aero.json' }));
+    });
 
-  $('forget').addEventListener('click', () => useModel('standard'));
+    $('forget').addEventListener('click', () => useModel('standard'));
+  }
+  listen();
 
   // a model learned on an earlier visit is used again until the user goes back to the standard
-  const kept = loadLearnedAero();
-  if (kept) {
-    try {
-      bamboo.setAero(kept);
-      state.using = 'learned';
-      $('kept').hidden = false;
-      onAeroChange();
-    } catch (err) {
-      // a model this version cannot read: the standard model is used; the text stays kept
-      // until the user downloads or forgets it
-      messages.problem(t('designs.aeroBroken', { reason: messageOf(err) }), [
-        { label: t('designs.downloadBroken'), run: () => download('learned-air-model.aero.json', kept) },
-        {
-          label: t('designs.forgetAero'),
-          run: () => {
-            forgetLearnedAero();
-            messages.clear();
+  function restoreKept() {
+    const kept = loadLearnedAero();
+    if (kept) {
+      try {
+        bamboo.setAero(kept);
+        state.using = 'learned';
+        $('kept').hidden = false;
+        onAeroChange();
+      } catch (err) {
+        // a model this version cannot read: the standard model is used; the text stays kept
+        // until the user downloads or forgets it
+        messages.problem(t('designs.aeroBroken', { reason: messageOf(err) }), [
+          { label: t('designs.downloadBroken'), run: () => download('learned-air-model.aero.json', kept) },
+          {
+            label: t('designs.forgetAero'),
+            run: () => {
+              forgetLearnedAero();
+              messages.clear();
+            },
           },
-        },
-      ]);
+        ]);
+      }
     }
   }
+  restoreKept();
 
   onLanguageChange(() => {
     showLoaded();

@@ -18,11 +18,8 @@ import { createWorkerLifecycle } from '../sim/worker-lifecycle.mjs';
 const kBeforeColor = '#8a96a3';
 const kHighlight_ms = 2500;
 
-/// parts: { slot (element), bamboo (may be null), history, commit(design) -> bool, messages,
-/// inflow() -> false for the paper's still air (Materials) }.
-/// Returns { graph(inner) -> a graph that adds the flight from before, running(), start(), cancel(),
-/// worker (its lifecycle, for tests) }.
-export function createOptimize({ slot, bamboo, history, commit, messages, inflow = () => true }) {
+// the button, its settings under a small ▾, the progress and the result line
+function optimizeControls() {
   // the static words are marked with translated() so that a language switch re-fills them
   const button = translated(el('button', { type: 'button', id: 'optimize', className: 'primary' }), {
     text: 'optimize.button',
@@ -74,7 +71,6 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
     text: 'optimize.cancel',
   });
   box.append(bar, label, cancelButton);
-  slot.append(button, advanced, box);
 
   // the result line sits beside the button in the toolbar: it covers neither the graph's
   // legend nor the graph (which keeps its height)
@@ -85,11 +81,21 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
     'aria-label': 'optimize.undo_hint',
     title: 'optimize.undo_hint',
   });
-  resultUndo.addEventListener('click', () => history.undo());
   resultBox.append(resultText, resultUndo);
-  slot.append(resultBox);
+  return { button, prefer, goal, advanced, box, bar, label, cancelButton, resultBox, resultText, resultUndo };
+}
 
-  let run = null; // { start: design object, cancel: Int32Array | null } while a run is under way
+/// parts: { slot (element), bamboo (may be null), history, commit(design) -> bool, messages,
+/// inflow() -> false for the paper's still air (Materials) }.
+/// Returns { graph(inner) -> a graph that adds the flight from before, running(), start(), cancel(),
+/// worker (its lifecycle, for tests) }.
+export function createOptimize({ slot, bamboo, history, commit, messages, inflow = () => true }) {
+  const controls = optimizeControls();
+  const { button, goal, prefer, box, bar, label, cancelButton, resultBox, resultText } = controls;
+  slot.append(button, controls.advanced, box, resultBox);
+  controls.resultUndo.addEventListener('click', () => history.undo());
+
+  let run = null; // { start: design object } while a run is under way
   let compare = null; // { design, before: flight } of the last applied result
 
   function showRunning(on) {
@@ -108,7 +114,6 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
   }
 
   function fail(text) {
-    jobs.discard();
     finish();
     messages.problem(t('optimize.failed', { reason: text }));
   }
@@ -124,7 +129,6 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
 
   function apply(reply) {
     const start = run.start;
-    jobs.idle();
     finish();
     if (history.committed !== start) {
       messages.note(t('optimize.design_changed'));
@@ -152,32 +156,26 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
     highlight(changedFields(start, reply.design));
   }
 
-  function onMessage(reply) {
-    if (!run) return;
-    if (reply.type === 'progress') {
-      bar.value = reply.fraction;
-      if (run.cancel && Atomics.load(run.cancel, 0) !== 0) return;
-      const stage = t(`optimize.stage.${reply.stage}`);
-      label.textContent =
-        reply.time_aloft_s !== undefined
-          ? t('optimize.progress_best', {
-              stage,
-              time: reply.time_aloft_s,
-              height: reply.max_height_m,
-              digits: 2,
-            })
-          : t('optimize.progress_cost', { stage, cost: reply.cost, digits: 3 });
-    } else if (reply.type === 'done') {
-      apply(reply);
-    } else if (reply.type === 'error') {
-      fail(reply.message);
-    }
+  function showProgress(reply) {
+    bar.value = reply.fraction;
+    if (jobs.stopping) return; // "stopping" stays until the best design so far arrives
+    const stage = t(`optimize.stage.${reply.stage}`);
+    label.textContent =
+      reply.time_aloft_s !== undefined
+        ? t('optimize.progress_best', {
+            stage,
+            time: reply.time_aloft_s,
+            height: reply.max_height_m,
+            digits: 2,
+          })
+        : t('optimize.progress_cost', { stage, cost: reply.cost, digits: 3 });
   }
 
   const jobs = createWorkerLifecycle({
     url: new URL('../../worker/optimize-worker.mjs', import.meta.url),
-    onMessage,
-    onDead: fail,
+    onProgress: showProgress,
+    onDone: apply,
+    onFail: fail,
   });
 
   function start() {
@@ -187,39 +185,35 @@ export function createOptimize({ slot, bamboo, history, commit, messages, inflow
       messages.problem(t('optimize.nothing_to_optimize'));
       return;
     }
-    run = {
-      start: design,
-      cancel: globalThis.crossOriginIsolated ? new Int32Array(new SharedArrayBuffer(4)) : null,
-    };
+    run = { start: design };
     showRunning(true);
     label.textContent = t('optimize.starting');
+    let aero;
     try {
       // the session's air model, so a learned one (Calibrate) is what the optimiser flies
-      const aero = bamboo ? bamboo.aeroInfo().json : undefined;
-      jobs.post({
-        type: 'optimize',
-        design,
-        aero,
-        goal: goal.value,
-        prefer_height: Number(prefer.value),
-        inflow: inflow(),
-        cancel: run.cancel,
-      });
+      aero = bamboo ? bamboo.aeroInfo().json : undefined;
     } catch (err) {
       fail(messageOf(err));
+      return;
     }
+    jobs.start({
+      type: 'optimize',
+      design,
+      aero,
+      goal: goal.value,
+      prefer_height: Number(prefer.value),
+      inflow: inflow(),
+    });
   }
 
   function cancel() {
     if (!run) return;
-    if (run.cancel) {
+    if (jobs.cancel()) {
       // the core stops at its next report and sends the best design so far
-      Atomics.store(run.cancel, 0, 1);
       cancelButton.disabled = true;
       label.textContent = t('optimize.stopping');
       return;
     }
-    jobs.discard();
     finish();
     messages.note(t('optimize.cancelled'));
   }
