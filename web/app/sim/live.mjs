@@ -47,6 +47,11 @@ function summaryText(design, result) {
   );
 }
 
+// one worker lane for the coarse flights while editing and one for the full ones
+function createLanes(handlers) {
+  return { coarse: createLane(handlers), full: createLane(handlers) };
+}
+
 /// `parts`: { bamboo, graph, view3d, editor, panel, summary (element), verdict (optional),
 /// inflow() -> false for the paper's still air (optional), state() -> { current, committed,
 /// selected } }. Returns { request(), updateNow(), setView3D(v), refresh(), last,
@@ -55,9 +60,8 @@ export function createLive(parts) {
   const { bamboo, graph, editor, panel, summary } = parts;
   let { view3d } = parts;
   let answers = new WeakMap(); // design -> { coarse, full }: { mass, result, problem }
-  // for the benchmark: main-thread ms of each edit and each answer shown, and for an answer
-  // the ms from its edit to the graph showing it
-  // and the share of each view (parts: { view3d, topView, panel, graph } in ms)
+  // for the benchmark: main-thread ms of each edit and answer shown, each view's share of it
+  // (parts: { view3d, topView, panel, graph, verdict }) and an answer's ms from its edit
   const timings = []; // { kind: 'edit' | 'answer', seq, main_ms, parts, quality?, latency_ms?, samples? }
   const trace = []; // { kind: 'edit' | 'send' | 'drop' | 'show' | 'late', seq, quality }
   let frame = 0;
@@ -85,17 +89,14 @@ export function createLive(parts) {
     timings.push(entry);
     if (timings.length > kTimingWindow) timings.shift();
   };
-  const lanes = {};
-  for (const quality of ['coarse', 'full']) {
-    lanes[quality] = createLane({
-      onReply: (reply, job) => arrived(reply, job),
-      onProblem: (message) => {
-        problem = t('live.stopped', { problem: message });
-        summary.textContent = problem;
-      },
-      trace: (kind, job) => record(kind, job.seq, job.quality),
-    });
-  }
+  const lanes = createLanes({
+    onReply: (reply, job) => arrived(reply, job),
+    onProblem: (message) => {
+      problem = t('live.stopped', { problem: message });
+      summary.textContent = problem;
+    },
+    trace: (kind, job) => record(kind, job.seq, job.quality),
+  });
 
   // the best answer known for `design`: the full one, else the coarse one
   const best = (design) => {
