@@ -125,6 +125,21 @@ TEST(InflowTest, GradientResponseMatchesFiniteDifferences) {
       check(a.thrust_moment_N_m - b.thrust_moment_N_m, response.thrust_moment_per_gradient,
             "thrust moment");
     }
+    BodyInflow up = inflow, down = inflow;
+    up.uniform_m_s += kStep_m_s;
+    down.uniform_m_s -= kStep_m_s;
+    const AeroLoads a = aerodynamic_loads(model.elements, table, x.velocity_m_s, x.omega_rad_s, up);
+    const AeroLoads b =
+        aerodynamic_loads(model.elements, table, x.velocity_m_s, x.omega_rad_s, down);
+    const auto check = [&](const Eigen::Vector3d& diff, const Eigen::Vector3d& v,
+                           const char* what) {
+      const Eigen::Vector3d numeric = diff / (2 * kStep_m_s);
+      EXPECT_LT((numeric - v).norm(), kTol * numeric.norm()) << stem << " " << what << " per v0";
+    };
+    check(a.force_N - b.force_N, response.force_per_uniform, "force");
+    check(a.torque_N_m - b.torque_N_m, response.torque_per_uniform, "torque");
+    check(a.thrust_moment_N_m - b.thrust_moment_N_m, response.thrust_moment_per_uniform,
+          "thrust moment");
   }
 }
 
@@ -151,6 +166,89 @@ TEST(InflowTest, QuasiSteadyGradientIsInEquilibrium) {
     EXPECT_LT((again - w.inflow.gradient_m_s).norm(), kGradientTol * w.inflow.gradient_m_s.norm())
         << stem;
   }
+}
+
+// A stopped rotor falling fast (tau0 far below 10 ms): its uniform inflow is quasi-steady, one
+// Newton step from a state off the root lands on momentum theory's windmill-brake value for the
+// thrust it makes, v0 = V/2 - sqrt(V^2/4 - v_h^2), and the state follows it.
+TEST(InflowTest, FallingStoppedRotorHasTheWindmillBrakeInflow) {
+  // m/s: one Newton step from 0.05 m/s off leaves a second-order error (measured 1.5e-4)
+  constexpr double kInflowTol = 1e-3;
+  const CoefficientTable table(default_aero_model());
+  const Design d = test::rotor(2, 0.1, 0.025, deg_to_rad(8.0));
+  const FlightModel model = make_flight_model(d);
+  const Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+  for (const double descent : {5.0, 8.0}) {
+    const Eigen::Vector3d v(0.0, -descent, 0.0);
+    const double root = equilibrium_inflow(model.elements, model.disk, table, v, omega).uniform_m_s;
+    for (const double offset : {-0.05, 0.05}) {
+      const FlightWake w = flight_wake(model.elements, model.disk, table, v, omega, root + offset);
+      BodyInflow at;
+      at.uniform_m_s = w.uniform_m_s;
+      at.radius_m = model.disk.radius_m;
+      const double thrust = aerodynamic_loads(model.elements, table, v, omega, at).force_N.y();
+      const double vh2 = thrust / (2.0 * kAirDensity_kg_m3 * model.disk.area_m2);
+      ASSERT_GT(descent * descent / 4, vh2);  // the windmill-brake state
+      const double windmill = descent / 2 - std::sqrt(descent * descent / 4 - vh2);
+      EXPECT_NEAR(w.uniform_m_s, windmill, kInflowTol) << descent << " m/s, " << offset;
+      EXPECT_NEAR(w.uniform_m_s, root, kInflowTol) << descent << " m/s, " << offset;
+      EXPECT_NEAR(w.uniform_rate_m_s2, (w.uniform_m_s - (root + offset)) / kUniformTrackTime_s,
+                  1e-9)
+          << "the state follows the quasi-steady value";
+    }
+  }
+}
+
+// The switch between the lagging and the quasi-steady uniform part is continuous: across the
+// descent speeds where tau0 passes 20 ms and 10 ms (a stopped rotor), and across the spins where
+// the tips pass twice and once the flow through the disk, v0 and the loads move smoothly; a
+// spinning rotor's state is the plain relaxation.
+TEST(InflowTest, QuasiSteadySwitchIsContinuous) {
+  // of the sweep's whole change, in one step of 1e-3 of the sweep: a jump would put most of the
+  // change in one step; the smoothsteps' steepest slope puts about 3.5e-3 there
+  constexpr double kStepShare = 2e-2;
+  const CoefficientTable table(default_aero_model());
+  const Design d = test::rotor(2, 0.1, 0.025, deg_to_rad(8.0));
+  const FlightModel model = make_flight_model(d);
+  const double u = 0.3;
+  const auto sweep = [&](const char* what, const auto& at) {
+    constexpr int kSteps = 1000;
+    double lo = 1e300, hi = -1e300, worst = 0.0, previous = at(0.0);
+    for (int k = 1; k <= kSteps; ++k) {
+      const double x = at(double(k) / kSteps);
+      worst = std::max(worst, std::abs(x - previous));
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+      previous = x;
+    }
+    ASSERT_GT(hi - lo, 1e-3) << what << ": the sweep should cross the switch";
+    EXPECT_LT(worst, kStepShare * (hi - lo)) << what;
+  };
+  // descent from 2 to 7 m/s, stopped: tau0 from about 21 to 6 ms
+  const auto falling = [&](double s) {
+    return flight_wake(model.elements, model.disk, table, {0.0, -2.0 - 5.0 * s, 0.0},
+                       Eigen::Vector3d::Zero(), u);
+  };
+  sweep("v0 against descent", [&](double s) { return falling(s).uniform_m_s; });
+  sweep("thrust against descent", [&](double s) { return falling(s).loads.force_N.y(); });
+  // at 7 m/s, spin from 0 to 150 rad/s: the tips from 0 to 15 m/s
+  const auto spinning = [&](double s) {
+    return flight_wake(model.elements, model.disk, table, {0.0, -7.0, 0.0}, {0.0, 150.0 * s, 0.0},
+                       u);
+  };
+  sweep("v0 against spin", [&](double s) { return spinning(s).uniform_m_s; });
+  EXPECT_EQ(spinning(1.0).uniform_m_s, u) << "a spinning rotor's v0 is its state";
+  EXPECT_NE(spinning(0.0).uniform_m_s, u) << "a stopped one's is quasi-steady";
+  // hovering at 160 rad/s: the plain relaxation, exactly
+  const Eigen::Vector3d hover_spin(0.0, 160.0, 0.0);
+  const FlightWake w =
+      flight_wake(model.elements, model.disk, table, Eigen::Vector3d::Zero(), hover_spin, u);
+  const WakeLoads plain =
+      wake_loads(model.elements, model.disk, table, Eigen::Vector3d::Zero(), hover_spin, u);
+  EXPECT_EQ(w.uniform_m_s, u);
+  EXPECT_EQ(w.loads.force_N, plain.loads.force_N);
+  EXPECT_EQ(w.uniform_rate_m_s2,
+            (plain.target.uniform_m_s - u) / uniform_time_constant_s(model.disk, plain.target));
 }
 
 // A copter far too heavy to move (a 1.6 kg stick) spins in hover; its wake, started from

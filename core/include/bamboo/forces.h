@@ -58,6 +58,10 @@ struct GradientResponse {
   Eigen::Matrix3d force_per_gradient = Eigen::Matrix3d::Zero();          // N per m/s
   Eigen::Matrix3d torque_per_gradient = Eigen::Matrix3d::Zero();         // N m per m/s
   Eigen::Matrix3d thrust_moment_per_gradient = Eigen::Matrix3d::Zero();  // N m per m/s
+  // the same for the uniform part v0
+  Eigen::Vector3d force_per_uniform = Eigen::Vector3d::Zero();          // N per m/s
+  Eigen::Vector3d torque_per_uniform = Eigen::Vector3d::Zero();         // N m per m/s
+  Eigen::Vector3d thrust_moment_per_uniform = Eigen::Vector3d::Zero();  // N m per m/s
 };
 
 /// What one element sees and feels, for reports and tests.

@@ -22,6 +22,8 @@
 // so v0_ss reproduces momentum theory in hover, climb and the windmill-brake state, and the
 // measured inflow in between. V_h = V_eff + |v0_ss| V_ax / V_eff is Pitt-Peters' mass-flow
 // parameter of the first harmonics (V_c + 2 v0 in axial flight).
+// Once the rotor has stopped spinning and falls, tau0 is a few ms and v0 takes its tau0 -> 0
+// limit (flight_wake below).
 #pragma once
 
 #include <Eigen/Core>
@@ -70,6 +72,26 @@ struct WakeLoads {
 WakeLoads wake_loads(const ElementSet& elements, const RotorDisk& disk,
                      const CoefficientTable& coefficients, const Eigen::Vector3d& velocity_m_s,
                      const Eigen::Vector3d& omega_rad_s, double uniform_m_s);
+
+/// The wake in flight: the loads in the air it moves and the rate of the uniform state u. While
+/// tau0 >= kLaggingUniformTime_s, or the blade tips move faster than twice V_eff, the uniform
+/// part is u and relaxes as above; once tau0 <= kQuasiSteadyUniformTime_s and the tips are no
+/// faster than V_eff (a rotor that has stopped spinning and falls), it takes its tau0 -> 0
+/// limit v* = v0_ss(T(v*)), one Newton step from u with the element loop's dT/dv0, and u
+/// follows v* in kUniformTrackTime_s; in between, a smooth blend (docs/model.md, "The uniform
+/// part once the spin has gone").
+struct FlightWake {
+  AeroLoads loads;
+  double uniform_m_s = 0.0;        // the v0 the loads were evaluated at
+  double uniform_rate_m_s2 = 0.0;  // du/dt
+};
+FlightWake flight_wake(const ElementSet& elements, const RotorDisk& disk,
+                       const CoefficientTable& coefficients, const Eigen::Vector3d& velocity_m_s,
+                       const Eigen::Vector3d& omega_rad_s, double uniform_state_m_s);
+
+constexpr double kLaggingUniformTime_s = 0.020;
+constexpr double kQuasiSteadyUniformTime_s = 0.010;
+constexpr double kUniformTrackTime_s = 0.050;
 
 /// The wake in equilibrium with the loads it causes, for a copter moving steadily with
 /// centre-of-mass velocity v and angular velocity omega (body frame), in the body frame: what

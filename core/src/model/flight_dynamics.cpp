@@ -31,12 +31,13 @@ Offset Dynamics::rate(const State& base, const Offset& o) const {
   Offset r;
   r.dx = v;
   if (settings_.aerodynamics && settings_.inflow) {
-    // the wake's gradient in equilibrium; its uniform part relaxes towards what the thrust asks
-    const double u = base.u + o.du;
-    const WakeLoads wake = wake_loads(model_.elements, model_.disk, table_, v_body, omega_body, u);
+    // the wake's gradient in equilibrium; its uniform part lags what the thrust asks, or is in
+    // equilibrium with it once its lag is far shorter than the body's time scales
+    const FlightWake wake =
+        flight_wake(model_.elements, model_.disk, table_, v_body, omega_body, base.u + o.du);
     r.dv = R * wake.loads.force_N / model_.mass.mass_kg;
     r.dL = R * wake.loads.torque_N_m;
-    r.du = (wake.target.uniform_m_s - u) / uniform_time_constant_s(model_.disk, wake.target);
+    r.du = wake.uniform_rate_m_s2;
   } else if (settings_.aerodynamics) {
     const AeroLoads loads = aerodynamic_loads(model_.elements, table_, v_body, omega_body);
     r.dv = R * loads.force_N / model_.mass.mass_kg;

@@ -8,7 +8,8 @@
 //   dv/dt = R F_body / m - g Y                 (eq. 5)
 //   dq/dt = 1/2 (0, omega) q
 //   dL/dt = R tau_body                         (eq. 6)
-//   du/dt = (u_ss - u) / tau0                  (the wake's relaxation)
+//   du/dt = (u_ss - u) / tau0                  (the wake's relaxation; quasi-steady once the
+//                                              spin has gone: bamboo/inflow.h, flight_wake)
 // F_body, tau_body are the aerodynamic loads for the body-frame velocities R^T v and
 // I^-1 R^T L in the air the wake moves (its gradient quasi-steady). RK4 integrates x, v, L, u
 // as vectors and q in its

@@ -139,25 +139,33 @@ class Sums {
   double t_[3] = {0.0, 0.0, 0.0};
 };
 
-// the same for the gradient's response: d force / dw and d torque / dw weighted by
-// w = g . p_disk / R for g along X (wx) and along Z (wz), and d thrust moment / dg
+// the same for the wake's response: d force / dw and d torque / dw, unweighted for the uniform
+// part and weighted by w = g . p_disk / R for g along X (wx) and along Z (wz), and d thrust
+// moment / dv0 and / dg
 class GradientSums {
  public:
   void add(double wx, double wz, double fx, double fy, double fz, double tx, double ty, double tz,
            double dx, double dz) {
     const double f[3] = {fx, fy, fz}, t[3] = {tx, ty, tz};
     for (int i = 0; i < 3; ++i) {
+      force_[i] += f[i];
+      torque_[i] += t[i];
       force_x_[i] += wx * f[i];
       force_z_[i] += wz * f[i];
       torque_x_[i] += wx * t[i];
       torque_z_[i] += wz * t[i];
     }
+    uniform_moment_[0] += fy * dx;
+    uniform_moment_[1] += fy * dz;
     moment_[0] += fy * dx * wx;
     moment_[1] += fy * dx * wz;
     moment_[2] += fy * dz * wx;
     moment_[3] += fy * dz * wz;
   }
   void write(GradientResponse* r) const {
+    r->force_per_uniform = Eigen::Vector3d(force_[0], force_[1], force_[2]);
+    r->torque_per_uniform = Eigen::Vector3d(torque_[0], torque_[1], torque_[2]);
+    r->thrust_moment_per_uniform = Eigen::Vector3d(uniform_moment_[0], 0.0, uniform_moment_[1]);
     for (int i = 0; i < 3; ++i) {
       r->force_per_gradient(i, 0) = force_x_[i];
       r->force_per_gradient(i, 2) = force_z_[i];
@@ -171,6 +179,8 @@ class GradientSums {
   }
 
  private:
+  double force_[3] = {0.0, 0.0, 0.0}, torque_[3] = {0.0, 0.0, 0.0};
+  double uniform_moment_[2] = {0.0, 0.0};  // along X and Z
   double force_x_[3] = {0.0, 0.0, 0.0}, force_z_[3] = {0.0, 0.0, 0.0};
   double torque_x_[3] = {0.0, 0.0, 0.0}, torque_z_[3] = {0.0, 0.0, 0.0};
   double moment_[4] = {0.0, 0.0, 0.0, 0.0};  // (0, 0), (0, 2), (2, 0), (2, 2)

@@ -65,32 +65,103 @@ double gradient_gain(const RotorDisk& disk, const InflowTarget& target) {
   return 2.0 / (kAirDensity_kg_m3 * disk.area_m2 * disk.radius_m * flow);
 }
 
-WakeLoads wake_loads(const ElementSet& elements, const RotorDisk& disk,
-                     const CoefficientTable& coefficients, const Eigen::Vector3d& velocity_m_s,
-                     const Eigen::Vector3d& omega_rad_s, double uniform_m_s) {
+namespace {
+
+WakeLoads wake_loads_and_response(const ElementSet& elements, const RotorDisk& disk,
+                                  const CoefficientTable& coefficients,
+                                  const Eigen::Vector3d& velocity_m_s,
+                                  const Eigen::Vector3d& omega_rad_s, double uniform_m_s,
+                                  GradientResponse* response) {
   WakeLoads out;
   out.inflow.uniform_m_s = uniform_m_s;
   out.inflow.radius_m = disk.radius_m > 0.0 ? disk.radius_m : 1.0;
   const double climb = velocity_m_s.y();
   const double edgewise = std::hypot(velocity_m_s.x(), velocity_m_s.z());
-  GradientResponse response;
   const AeroLoads flat = aerodynamic_loads(elements, coefficients, velocity_m_s, omega_rad_s,
-                                           out.inflow, nullptr, &response);
+                                           out.inflow, nullptr, response);
   out.loads = flat;
   if (disk.area_m2 > 0.0) {
     // g = K (m(0) + J g): K from the thrust without the gradient (the change is second order)
     const InflowTarget flat_target = inflow_target(disk, flat.force_N.y(), climb, edgewise);
     const double k = gradient_gain(disk, flat_target);
     const Eigen::Matrix3d system =
-        Eigen::Matrix3d::Identity() - k * response.thrust_moment_per_gradient;
+        Eigen::Matrix3d::Identity() - k * response->thrust_moment_per_gradient;
     Eigen::Vector3d g = system.partialPivLu().solve(k * flat.thrust_moment_N_m);
     if (!g.allFinite()) g.setZero();  // a singular system: no gradient rather than NaN
     out.inflow.gradient_m_s = g;
-    out.loads.force_N += response.force_per_gradient * g;
-    out.loads.torque_N_m += response.torque_per_gradient * g;
-    out.loads.thrust_moment_N_m += response.thrust_moment_per_gradient * g;
+    out.loads.force_N += response->force_per_gradient * g;
+    out.loads.torque_N_m += response->torque_per_gradient * g;
+    out.loads.thrust_moment_N_m += response->thrust_moment_per_gradient * g;
   }
   out.target = inflow_target(disk, out.loads.force_N.y(), climb, edgewise);
+  return out;
+}
+
+// 0 at `from`, 1 at `to` (either way round), smooth between and constant beyond
+double smoothstep(double from, double to, double x) {
+  const double s = std::clamp((x - from) / (to - from), 0.0, 1.0);
+  return s * s * (3.0 - 2.0 * s);
+}
+
+// the share of the quasi-steady uniform part: 0 while the rotor spins (its tips faster than
+// twice the flow through the disk) or tau0 lags, 1 once the tips are no faster than that flow
+// and tau0 is far below the body's time scales
+double quasi_steady_share(double tau0_s, double tip_speed_m_s, double mass_flow_m_s) {
+  const double flow = std::max(mass_flow_m_s, kMinMassFlow_m_s);
+  return smoothstep(kLaggingUniformTime_s, kQuasiSteadyUniformTime_s, tau0_s) *
+         smoothstep(2.0 * flow, flow, tip_speed_m_s);
+}
+
+}  // namespace
+
+WakeLoads wake_loads(const ElementSet& elements, const RotorDisk& disk,
+                     const CoefficientTable& coefficients, const Eigen::Vector3d& velocity_m_s,
+                     const Eigen::Vector3d& omega_rad_s, double uniform_m_s) {
+  GradientResponse response;
+  return wake_loads_and_response(elements, disk, coefficients, velocity_m_s, omega_rad_s,
+                                 uniform_m_s, &response);
+}
+
+FlightWake flight_wake(const ElementSet& elements, const RotorDisk& disk,
+                       const CoefficientTable& coefficients, const Eigen::Vector3d& velocity_m_s,
+                       const Eigen::Vector3d& omega_rad_s, double uniform_state_m_s) {
+  const double u = uniform_state_m_s;
+  GradientResponse response;
+  const WakeLoads at_state = wake_loads_and_response(elements, disk, coefficients, velocity_m_s,
+                                                     omega_rad_s, u, &response);
+  FlightWake out;
+  out.loads = at_state.loads;
+  out.uniform_m_s = u;
+  const double tau0 = uniform_time_constant_s(disk, at_state.target);
+  const double lagging_rate = (at_state.target.uniform_m_s - u) / tau0;
+  const double tip_speed = std::abs(omega_rad_s.y()) * disk.radius_m;
+  const double share = quasi_steady_share(tau0, tip_speed, at_state.target.mass_flow_m_s);
+  if (share == 0.0) {
+    out.uniform_rate_m_s2 = lagging_rate;
+    return out;
+  }
+  // v* = v0_ss(T(v*)) to first order from u: dT/dv0 from the element loop, dv0_ss/dT by a
+  // central difference of the (cheap) inflow curve. The slope's factor 1 - dv0_ss/dT dT/dv0 is
+  // >= 1 for a rotor whose thrust falls as its inflow grows; kept >= 1 (a plain fixed-point
+  // step) for one whose thrust grows with it, where Newton's step could overshoot
+  const double climb = velocity_m_s.y();
+  const double edgewise = std::hypot(velocity_m_s.x(), velocity_m_s.z());
+  const double thrust = at_state.loads.force_N.y();
+  const double thrust_step_N = 1e-4 * std::abs(thrust) + 1e-9;
+  const double dss_per_thrust =
+      (inflow_target(disk, thrust + thrust_step_N, climb, edgewise).uniform_m_s -
+       inflow_target(disk, thrust - thrust_step_N, climb, edgewise).uniform_m_s) /
+      (2.0 * thrust_step_N);
+  const double slope = std::max(1.0, 1.0 - dss_per_thrust * response.force_per_uniform.y());
+  const double settled = u + (at_state.target.uniform_m_s - u) / slope;
+  const double v0 = u + share * (settled - u);
+  // the loads at v0 to first order (the gradient as at u: the change is second order)
+  out.loads.force_N += response.force_per_uniform * (v0 - u);
+  out.loads.torque_N_m += response.torque_per_uniform * (v0 - u);
+  out.loads.thrust_moment_N_m += response.thrust_moment_per_uniform * (v0 - u);
+  out.uniform_m_s = v0;
+  out.uniform_rate_m_s2 =
+      (1.0 - share) * lagging_rate + share * (settled - u) / kUniformTrackTime_s;
   return out;
 }
 
