@@ -21,6 +21,10 @@ bamboo::OptimizeSettings short_run() {
   settings.check_flight.duration_s = 0.5;
   settings.flight_goal.coarse_evaluations = 6;  // the flight goal's searches, a few flights
   settings.flight_goal.max_evaluations = 4;
+  // a design that fails first flies the 72-point grid of coarse flights (docs/optimize.md):
+  // at the default 10 elements and 10 ms that took 4 s per input under the sanitizers
+  settings.flight_goal.coarse_elements_per_wing = 3;
+  settings.flight_goal.coarse_step_s = 0.02;
   return settings;
 }
 
