@@ -218,6 +218,133 @@ ElementSet make_element_set(const std::vector<WingElement>& elements,
   return set;
 }
 
+namespace {
+
+// the element arrays' columns as the batch passes read them
+struct Columns {
+  explicit Columns(const ElementSet& e)
+      : fwx(e.cp_forward_m.col(0).data()),
+        fwy(e.cp_forward_m.col(1).data()),
+        fwz(e.cp_forward_m.col(2).data()),
+        bkx(e.cp_backward_m.col(0).data()),
+        bky(e.cp_backward_m.col(1).data()),
+        bkz(e.cp_backward_m.col(2).data()),
+        nx(e.normal.col(0).data()),
+        ny(e.normal.col(1).data()),
+        nz(e.normal.col(2).data()),
+        lx(e.leading.col(0).data()),
+        ly(e.leading.col(1).data()),
+        lz(e.leading.col(2).data()),
+        kx(e.centroid_cross_leading.col(0).data()),
+        ky(e.centroid_cross_leading.col(1).data()),
+        kz(e.centroid_cross_leading.col(2).data()),
+        area(e.area_m2.data()),
+        chord(e.chord_m.data()) {}
+  const double *fwx, *fwy, *fwz, *bkx, *bky, *bkz, *nx, *ny, *nz, *lx, *ly, *lz, *kx, *ky, *kz;
+  const double *area, *chord;
+};
+
+// the body's spin and velocity, and the wake over the disk plane: w(p) = w_com + gx px + gz pz
+struct Motion {
+  double ox, oy, oz, cx, cy, cz, gx, gz, w_com;
+};
+
+// the flow at each element of the batch starting at s: the quarter chord behind whichever
+// edge leads (judged at the centroid), eq. 2 with the wake, the angle of attack and the
+// Reynolds number
+void flow_pass(const Columns& e, const Motion& u, std::size_t s, int m, Batch& b) {
+  for (int k = 0; k < m; ++k) {
+    const bool forward = (u.ox * e.kx[s + k] + u.oy * e.ky[s + k] + u.oz * e.kz[s + k]) +
+                             (u.cx * e.lx[s + k] + u.cy * e.ly[s + k] + u.cz * e.lz[s + k]) >=
+                         0.0;
+    // both loaded, then selected: a select, not a branch
+    const double fx = e.fwx[s + k], fy = e.fwy[s + k], fz = e.fwz[s + k];
+    const double bx = e.bkx[s + k], by = e.bky[s + k], bz = e.bkz[s + k];
+    const double px = forward ? fx : bx, py = forward ? fy : by, pz = forward ? fz : bz;
+    const double w = u.w_com + (u.gx * px + u.gz * pz);
+    const double vx = (u.oy * pz - u.oz * py) + u.cx;
+    const double vy = (u.oz * px - u.ox * pz) + u.cy + w;
+    const double vz = (u.ox * py - u.oy * px) + u.cz;
+    const double speed2 = vx * vx + vy * vy + vz * vz;
+    const double vn = vx * e.nx[s + k] + vy * e.ny[s + k] + vz * e.nz[s + k];
+    const double across2 = speed2 - vn * vn;
+    const double tangential = std::sqrt(across2 > 0.0 ? across2 : 0.0);
+    const double speed = std::sqrt(speed2);
+    b.px[k] = px;
+    b.py[k] = py;
+    b.pz[k] = pz;
+    b.w[k] = w;
+    b.vx[k] = vx;
+    b.vy[k] = vy;
+    b.vz[k] = vz;
+    b.speed2[k] = speed2;
+    b.speed[k] = speed;
+    b.vn[k] = vn;
+    b.tangential[k] = tangential;
+    b.alpha[k] = angle_of_attack(vn, tangential);
+    b.reynolds[k] = kReynoldsPerSpeedChord * speed * e.chord[s + k];
+  }
+}
+
+// the forces, eqs. 3-4 ((v x n) x v = n |v|^2 - v (v.n), of length |v| |v_t|); an element in
+// still air feels none
+void force_pass(const Columns& e, const Coefficients& c, std::size_t s, int m, Batch& b) {
+  for (int k = 0; k < m; ++k) {
+    const double speed2 = b.speed2[k], speed = b.speed[k], vn = b.vn[k];
+    const bool still = speed2 < kStill_m2_s2;
+    const bool lifts = (speed2 >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
+    const double q_area = kHalfRho * e.area[s + k];
+    const double drag = still ? 0.0 : q_area * c.cd[k] * speed;
+    const double lift = lifts ? q_area * c.cl[k] * speed2 : 0.0;
+    const double across = lifts ? speed * b.tangential[k] : 1.0;
+    const double lift_per_across = lift / across;  // one division, not three
+    b.fx[k] = lift_per_across * (speed2 * e.nx[s + k] - vn * b.vx[k]) - drag * b.vx[k];
+    b.fy[k] = lift_per_across * (speed2 * e.ny[s + k] - vn * b.vy[k]) - drag * b.vy[k];
+    b.fz[k] = lift_per_across * (speed2 * e.nz[s + k] - vn * b.vz[k]) - drag * b.vz[k];
+  }
+}
+
+// d force / dw at each element of the batch, summed with w = g . disk_point / R for the
+// gradient's response (the disk point measured from the stick: the element plus `to_axis`)
+void response_pass(const Columns& e, const Coefficients& c, std::size_t s, int m, double ax,
+                   double az, double radius_m, Batch& b, GradientSums& gradient) {
+  for (int k = 0; k < m; ++k) {
+    const double speed = b.speed[k];
+    const bool still = b.speed2[k] < kStill_m2_s2;
+    const bool lifts = (b.speed2[k] >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
+    force_per_inflow(b.vx[k], b.vy[k], b.vz[k], e.nx[s + k], e.ny[s + k], e.nz[s + k], speed,
+                     b.tangential[k], still, lifts, c.cd[k], c.cl[k],
+                     AeroCoefficients{c.cd_per_rad[k], c.cl_per_rad[k]},
+                     AeroCoefficients{c.cd_per_reynolds[k], c.cl_per_reynolds[k]},
+                     kHalfRho * e.area[s + k], e.chord[s + k], &b.dfx[k], &b.dfy[k], &b.dfz[k]);
+  }
+  for (int k = 0; k < m; ++k) {
+    const double dx = b.px[k] + ax, dz = b.pz[k] + az;  // the disk point
+    const double wx = dx / radius_m, wz = dz / radius_m;
+    const double fx = b.dfx[k], fy = b.dfy[k], fz = b.dfz[k];
+    const double px = b.px[k], py = b.py[k], pz = b.pz[k];
+    const double tx = py * fz - pz * fy, ty = pz * fx - px * fz, tz = px * fy - py * fx;
+    gradient.add(wx, wz, fx, fy, fz, tx, ty, tz, dx, dz);
+  }
+}
+
+// each element's flow and force, for `bamboo forces` and the tests
+void record_states(const Batch& b, const Coefficients& c, std::size_t s, int m,
+                   std::vector<ElementState>& states) {
+  for (int k = 0; k < m; ++k) {
+    ElementState& e = states[s + k];
+    e.center_of_pressure_m = Eigen::Vector3d(b.px[k], b.py[k], b.pz[k]);
+    e.induced_m_s = b.w[k];
+    if (b.speed2[k] < kStill_m2_s2) continue;
+    e.alpha_rad = b.alpha[k];
+    e.reynolds = b.reynolds[k];
+    e.coefficients = AeroCoefficients{c.cd[k], c.cl[k]};
+    e.force_N = Eigen::Vector3d(b.fx[k], b.fy[k], b.fz[k]);
+  }
+}
+
+}  // namespace
+
 AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& coefficients,
                             const Eigen::Vector3d& velocity_m_s, const Eigen::Vector3d& omega_rad_s,
                             const BodyInflow& inflow, std::vector<ElementState>* states,
@@ -226,27 +353,20 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
   const std::size_t n = elements.area_m2.size();
   if (states) states->assign(n, ElementState{});
   if (response) *response = GradientResponse{};
-  // w(p) = w_com + gradient . p over the disk plane (the gradient's Y part left out)
+  const Columns columns(elements);
+  // the gradient's Y part is left out: w varies over the disk plane only
   const double gx = inflow.gradient_m_s.x() / inflow.radius_m;
   const double gz = inflow.gradient_m_s.z() / inflow.radius_m;
   const double ax = elements.axis_to_com_m.x(), az = elements.axis_to_com_m.z();
-  const double w_com = inflow.uniform_m_s + (gx * ax + gz * az);
-  const double ox = omega_rad_s.x(), oy = omega_rad_s.y(), oz = omega_rad_s.z();
-  const double cx = velocity_m_s.x(), cy = velocity_m_s.y(), cz = velocity_m_s.z();
-  const auto col = [](const ElementSet::Vectors& m, int k) { return m.col(k).data(); };
-  const double *fwx = col(elements.cp_forward_m, 0), *fwy = col(elements.cp_forward_m, 1),
-               *fwz = col(elements.cp_forward_m, 2);
-  const double *bkx = col(elements.cp_backward_m, 0), *bky = col(elements.cp_backward_m, 1),
-               *bkz = col(elements.cp_backward_m, 2);
-  const double *nx = col(elements.normal, 0), *ny = col(elements.normal, 1),
-               *nz = col(elements.normal, 2);
-  const double *lx = col(elements.leading, 0), *ly = col(elements.leading, 1),
-               *lz = col(elements.leading, 2);
-  const double *kx = col(elements.centroid_cross_leading, 0),
-               *ky = col(elements.centroid_cross_leading, 1),
-               *kz = col(elements.centroid_cross_leading, 2);
-  const double* area = elements.area_m2.data();
-  const double* chord = elements.chord_m.data();
+  const Motion motion{omega_rad_s.x(),
+                      omega_rad_s.y(),
+                      omega_rad_s.z(),
+                      velocity_m_s.x(),
+                      velocity_m_s.y(),
+                      velocity_m_s.z(),
+                      gx,
+                      gz,
+                      inflow.uniform_m_s + (gx * ax + gz * az)};
 
   Sums sums;
   double moment_x = 0.0, moment_z = 0.0;
@@ -257,59 +377,12 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
                                              c.cl_per_reynolds};
   for (std::size_t start = 0; start < n; start += kBatch) {
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, n - start));
-    const std::size_t s = start;
-    // the flow at each element: the quarter chord behind whichever edge leads (judged at the
-    // centroid), eq. 2 with the wake, the angle of attack and the Reynolds number
-    for (int k = 0; k < m; ++k) {
-      const bool forward = (ox * kx[s + k] + oy * ky[s + k] + oz * kz[s + k]) +
-                               (cx * lx[s + k] + cy * ly[s + k] + cz * lz[s + k]) >=
-                           0.0;
-      // both loaded, then selected: a select, not a branch
-      const double fx = fwx[s + k], fy = fwy[s + k], fz = fwz[s + k];
-      const double bx = bkx[s + k], by = bky[s + k], bz = bkz[s + k];
-      const double px = forward ? fx : bx, py = forward ? fy : by, pz = forward ? fz : bz;
-      const double w = w_com + (gx * px + gz * pz);
-      const double vx = (oy * pz - oz * py) + cx;
-      const double vy = (oz * px - ox * pz) + cy + w;
-      const double vz = (ox * py - oy * px) + cz;
-      const double speed2 = vx * vx + vy * vy + vz * vz;
-      const double vn = vx * nx[s + k] + vy * ny[s + k] + vz * nz[s + k];
-      const double across2 = speed2 - vn * vn;
-      const double tangential = std::sqrt(across2 > 0.0 ? across2 : 0.0);
-      const double speed = std::sqrt(speed2);
-      b.px[k] = px;
-      b.py[k] = py;
-      b.pz[k] = pz;
-      b.w[k] = w;
-      b.vx[k] = vx;
-      b.vy[k] = vy;
-      b.vz[k] = vz;
-      b.speed2[k] = speed2;
-      b.speed[k] = speed;
-      b.vn[k] = vn;
-      b.tangential[k] = tangential;
-      b.alpha[k] = angle_of_attack(vn, tangential);
-      b.reynolds[k] = kReynoldsPerSpeedChord * speed * chord[s + k];
-    }
+    flow_pass(columns, motion, start, m, b);
     // the coefficients: one table lookup each (with the cell's slopes for the response)
     std::copy(b.alpha, b.alpha + m, c.alpha);
     std::copy(b.reynolds, b.reynolds + m, c.reynolds);
     coefficients.lookup(m, c.alpha, c.reynolds, c.cd, c.cl, response ? &slopes : nullptr);
-    // the forces, eqs. 3-4 ((v x n) x v = n |v|^2 - v (v.n), of length |v| |v_t|); an element
-    // in still air feels none
-    for (int k = 0; k < m; ++k) {
-      const double speed2 = b.speed2[k], speed = b.speed[k], vn = b.vn[k];
-      const bool still = speed2 < kStill_m2_s2;
-      const bool lifts = (speed2 >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
-      const double q_area = kHalfRho * area[s + k];
-      const double drag = still ? 0.0 : q_area * c.cd[k] * speed;
-      const double lift = lifts ? q_area * c.cl[k] * speed2 : 0.0;
-      const double across = lifts ? speed * b.tangential[k] : 1.0;
-      const double lift_per_across = lift / across;  // one division, not three
-      b.fx[k] = lift_per_across * (speed2 * nx[s + k] - vn * b.vx[k]) - drag * b.vx[k];
-      b.fy[k] = lift_per_across * (speed2 * ny[s + k] - vn * b.vy[k]) - drag * b.vy[k];
-      b.fz[k] = lift_per_across * (speed2 * nz[s + k] - vn * b.vz[k]) - drag * b.vz[k];
-    }
+    force_pass(columns, c, start, m, b);
     // the sums, in element order
     for (int k = 0; k < m; ++k) {
       const double px = b.px[k], py = b.py[k], pz = b.pz[k];
@@ -318,39 +391,8 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       moment_x += fy * (px + ax);  // the thrust's first moment over the disk
       moment_z += fy * (pz + az);
     }
-    if (response) {
-      // d force / dw at each element, and w = g . disk_point / R
-      for (int k = 0; k < m; ++k) {
-        const double speed = b.speed[k];
-        const bool still = b.speed2[k] < kStill_m2_s2;
-        const bool lifts = (b.speed2[k] >= kStill_m2_s2) & (b.tangential[k] > 1e-12 * speed);
-        force_per_inflow(b.vx[k], b.vy[k], b.vz[k], nx[s + k], ny[s + k], nz[s + k], speed,
-                         b.tangential[k], still, lifts, c.cd[k], c.cl[k],
-                         AeroCoefficients{c.cd_per_rad[k], c.cl_per_rad[k]},
-                         AeroCoefficients{c.cd_per_reynolds[k], c.cl_per_reynolds[k]},
-                         kHalfRho * area[s + k], chord[s + k], &b.dfx[k], &b.dfy[k], &b.dfz[k]);
-      }
-      for (int k = 0; k < m; ++k) {
-        const double dx = b.px[k] + ax, dz = b.pz[k] + az;  // the disk point
-        const double wx = dx / inflow.radius_m, wz = dz / inflow.radius_m;
-        const double fx = b.dfx[k], fy = b.dfy[k], fz = b.dfz[k];
-        const double px = b.px[k], py = b.py[k], pz = b.pz[k];
-        const double tx = py * fz - pz * fy, ty = pz * fx - px * fz, tz = px * fy - py * fx;
-        gradient.add(wx, wz, fx, fy, fz, tx, ty, tz, dx, dz);
-      }
-    }
-    if (states) {
-      for (int k = 0; k < m; ++k) {
-        ElementState& e = (*states)[s + k];
-        e.center_of_pressure_m = Eigen::Vector3d(b.px[k], b.py[k], b.pz[k]);
-        e.induced_m_s = b.w[k];
-        if (b.speed2[k] < kStill_m2_s2) continue;
-        e.alpha_rad = b.alpha[k];
-        e.reynolds = b.reynolds[k];
-        e.coefficients = AeroCoefficients{c.cd[k], c.cl[k]};
-        e.force_N = Eigen::Vector3d(b.fx[k], b.fy[k], b.fz[k]);
-      }
-    }
+    if (response) response_pass(columns, c, start, m, ax, az, inflow.radius_m, b, gradient);
+    if (states) record_states(b, c, start, m, *states);
   }
   loads.force_N = sums.force();
   loads.torque_N_m = sums.torque();
