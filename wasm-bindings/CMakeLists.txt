@@ -34,9 +34,11 @@ target_compile_options(bamboo_wasm PRIVATE -Wall -Wextra)
 
 # Size (the wasm file must stay well under 1 MB): code that runs once per call (this glue,
 # file reading and writing, validation, the fabrication exports, the fit's report) is
-# compiled for size in wasm; the flight model, the optimiser and the fitting stay at -O3, and
-# the link optimises for size (it measured no slower). Only the optimisation level differs
-# (no value-changing flags), so the results are the same; the native build is untouched.
+# compiled for size in wasm; the flight model, the optimiser and the fitting stay at -O3. The
+# link's own optimiser (wasm-opt) runs at -Os: at -Oz the same objects flew 25 % slower
+# (tests/bench/wasm_vs_native.mjs, the 4 s four-blade flight: 14.5 ms at -Oz, 12.0 at -Os,
+# 11.5 at -O3 with a file 42 KB larger). Only the optimisation level differs (no value-changing
+# flags), so the results are the same; the native build is untouched.
 file(GLOB BAMBOO_WASM_COLD_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/core/src/fabricate/*.cpp ${PROJECT_SOURCE_DIR}/core/src/io/*.cpp
   ${PROJECT_SOURCE_DIR}/core/src/model/validate.cpp ${PROJECT_SOURCE_DIR}/core/src/fit/report.cpp)
@@ -46,7 +48,7 @@ set_source_files_properties(${BAMBOO_WASM_SOURCES} PROPERTIES COMPILE_OPTIONS -O
 
 set(BAMBOO_WASM_NODE_SHIM ${CMAKE_CURRENT_SOURCE_DIR}/node-shim.js)
 target_link_options(bamboo_wasm PRIVATE
-  -Oz --bind -fwasm-exceptions -msimd128
+  -Os --bind -fwasm-exceptions -msimd128
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createBambooModule
   -sENVIRONMENT=web,worker,node -sALLOW_MEMORY_GROWTH=1 -sFILESYSTEM=0
   # a library must not install process-wide handlers in the host Node process

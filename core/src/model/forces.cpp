@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numerics/vectorize.h"
+
 namespace bamboo {
 namespace {
 
@@ -253,6 +255,7 @@ struct Motion {
 // edge leads (judged at the centroid), eq. 2 with the wake, the angle of attack and the
 // Reynolds number
 void flow_pass(const Columns& e, const Motion& u, std::size_t s, int m, Batch& b) {
+  BAMBOO_VECTORIZE
   for (int k = 0; k < m; ++k) {
     const bool forward = (u.ox * e.kx[s + k] + u.oy * e.ky[s + k] + u.oz * e.kz[s + k]) +
                              (u.cx * e.lx[s + k] + u.cy * e.ly[s + k] + u.cz * e.lz[s + k]) >=
@@ -289,6 +292,7 @@ void flow_pass(const Columns& e, const Motion& u, std::size_t s, int m, Batch& b
 // the forces, eqs. 3-4 ((v x n) x v = n |v|^2 - v (v.n), of length |v| |v_t|); an element in
 // still air feels none
 void force_pass(const Columns& e, const Coefficients& c, std::size_t s, int m, Batch& b) {
+  BAMBOO_VECTORIZE
   for (int k = 0; k < m; ++k) {
     const double speed2 = b.speed2[k], speed = b.speed[k], vn = b.vn[k];
     const bool still = speed2 < kStill_m2_s2;
@@ -308,6 +312,7 @@ void force_pass(const Columns& e, const Coefficients& c, std::size_t s, int m, B
 // gradient's response (the disk point measured from the stick: the element plus `to_axis`)
 void response_pass(const Columns& e, const Coefficients& c, std::size_t s, int m, double ax,
                    double az, double radius_m, Batch& b, GradientSums& gradient) {
+  BAMBOO_VECTORIZE
   for (int k = 0; k < m; ++k) {
     const double speed = b.speed[k];
     const bool still = b.speed2[k] < kStill_m2_s2;

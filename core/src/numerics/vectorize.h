@@ -1,0 +1,11 @@
+// BAMBOO_VECTORIZE before an element loop whose arrays never overlap: g++ vectorises such
+// loops by itself, clang (and so Emscripten's wasm SIMD) only when told the arrays are
+// independent and that two lanes pay (its cost model judges the loops' selects too dear).
+// Lane-wise IEEE arithmetic: the same results as the scalar loop.
+#pragma once
+
+#if defined(__clang__)
+#define BAMBOO_VECTORIZE _Pragma("clang loop vectorize(assume_safety) vectorize_width(2)")
+#else
+#define BAMBOO_VECTORIZE
+#endif
