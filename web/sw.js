@@ -19,6 +19,11 @@ const kExtras = [
   'worker/worker-bamboo.mjs',
   'data/designs/index.json',
   'data/flights/synthetic.flights.json',
+  // the 3D view, loaded once the editor is usable
+  'app/views/view3d.mjs',
+  'vendor/three/three.module.js',
+  'vendor/three/three.core.js',
+  'vendor/three/addons/controls/OrbitControls.js',
   // the joint export, loaded on its first use
   'lib/joint.mjs',
   'vendor/manifold-3d/manifold.js',

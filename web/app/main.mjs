@@ -200,8 +200,7 @@ function followChanges(history, { myDesigns, actions, launch, guide, live }) {
 }
 
 async function start() {
-  // the editor is usable once the simulator and the graph are; the 3D view joins when loaded
-  const view3dLoading = loadView3D($('view3d'));
+  // the editor is usable once the simulator and the graph are; the 3D view joins later
   const { bamboo, graph } = await loadCore();
   app.bamboo = bamboo;
   let view3d = kNoView3D;
@@ -276,7 +275,9 @@ async function start() {
     () => view3d,
   );
 
-  view3dLoading.then(({ view3d: loaded, problem }) => {
+  // the 3D view (three.js, some 2 MB of script) is fetched and compiled only once the editor
+  // is usable, so that it does not hold up the simulator's download and start
+  loadView3D($('view3d')).then(({ view3d: loaded, problem }) => {
     view3d = loaded;
     attachView3D(loaded, problem, live);
   });
