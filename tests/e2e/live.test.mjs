@@ -106,6 +106,33 @@ describe('live flight', () => {
     await page.context().close();
   });
 
+  test('a drag rewrites no words on the page that stay the same', async () => {
+    const page = await openApp(harness);
+    await openExample(page, 'four-blade.bamboo.json');
+    await waitSettled(page);
+    // every text written while the wing turns, with the text it replaced
+    await page.evaluate(() => {
+      window.__rewrites = [];
+      window.__observer = new MutationObserver((records) => {
+        for (const r of records) {
+          const before = [...r.removedNodes].map((n) => n.textContent).join('');
+          const after = [...r.addedNodes].map((n) => n.textContent).join('');
+          if (r.removedNodes.length && before === after) window.__rewrites.push(`${r.target.id}: ${after}`);
+        }
+      });
+      window.__observer.observe(document.body, { childList: true, subtree: true });
+    });
+    await swingWing(page, { step_deg: 1, moves: 10 });
+    await waitSettled(page);
+    const rewrites = await page.evaluate(() => {
+      window.__observer.disconnect();
+      return window.__rewrites;
+    });
+    assert.deepEqual(rewrites, [], 'the same words written again (each costs the page a new layout)');
+    assert.deepEqual(page.errors, []);
+    await page.context().close();
+  });
+
   test('past model_valid_until_s the flight is drawn faded and dashed, and said so in words', async () => {
     const page = await openApp(harness);
     await openExample(page, 'classic-two-blade.bamboo.json');

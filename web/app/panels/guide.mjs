@@ -1,7 +1,7 @@
 // The guided first copter: three short steps shown above the top view on a first visit
 // (draw one wing -> make copies -> press Fly). Each step ends by doing it, not by reading;
 // Skip ends the guide, and Help starts it again. Finished or skipped is remembered.
-import { el } from '../views/dom.mjs';
+import { el, setText } from '../views/dom.mjs';
 import { t, translated } from '../i18n/i18n.mjs';
 import '../i18n/messages/help.mjs';
 
@@ -41,10 +41,10 @@ export function createGuide({ host, wings, flyButton, firstVisit }) {
   function render() {
     card.hidden = step === 0;
     if (!step) return;
-    stepLine.textContent = step <= 3 ? t('guide.step', { n: step }) : '';
+    setText(stepLine, step <= 3 ? t('guide.step', { n: step }) : '');
     stepLine.hidden = step > 3;
-    text.textContent = t(step <= 3 ? `guide.step${step}` : 'guide.done');
-    skip.textContent = t(step <= 3 ? 'guide.skip' : 'guide.finish');
+    setText(text, t(step <= 3 ? `guide.step${step}` : 'guide.done'));
+    setText(skip, t(step <= 3 ? 'guide.skip' : 'guide.finish'));
   }
 
   // the step follows what the copter already has

@@ -3,7 +3,7 @@
 // as its optional `launch` object {spin_rad_s, height_m, tilt_deg} (docs: the design file),
 // so it is undoable like any edit; without it the core flies the paper's launch.
 import { setField } from '../state/design-ops.mjs';
-import { el } from '../views/dom.mjs';
+import { el, setText } from '../views/dom.mjs';
 import { formatNumber, t, translated } from '../i18n/i18n.mjs';
 import '../i18n/messages/launch.mjs';
 import { createNumberControl } from './number-control.mjs';
@@ -63,15 +63,21 @@ export function createLaunchControl(slot, app) {
       height.set(launch.height_m);
       tilt.set(launch.tilt_deg);
       const turns = launch.spin_rad_s / kTwoPi;
-      summary.textContent = t('launch.summary', {
-        height: formatNumber(launch.height_m, 1),
-        turns: formatNumber(turns, 0),
-        tilt: formatNumber(launch.tilt_deg, 0),
-      });
-      rates.textContent = t('launch.rates', {
-        rad_s: formatNumber(launch.spin_rad_s, 0),
-        rpm: formatNumber(turns * 60, 0),
-      });
+      setText(
+        summary,
+        t('launch.summary', {
+          height: formatNumber(launch.height_m, 1),
+          turns: formatNumber(turns, 0),
+          tilt: formatNumber(launch.tilt_deg, 0),
+        }),
+      );
+      setText(
+        rates,
+        t('launch.rates', {
+          rad_s: formatNumber(launch.spin_rad_s, 0),
+          rpm: formatNumber(turns * 60, 0),
+        }),
+      );
     },
   };
 }

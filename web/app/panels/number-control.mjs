@@ -83,17 +83,21 @@ export function createNumberControl(
   return {
     element: root,
     /// Shows a stored value (without firing any callback).
+    // a value, a limit or a state the control already has is not written again: the panel
+    // shows every control on every frame of a drag, and each write restyles the page
     set(value) {
       const shown = toShown(value);
+      const text = String(Number(shown.toFixed(decimals)));
       // leave the box alone while the user types in it
-      if (document.activeElement !== number) number.value = String(Number(shown.toFixed(decimals)));
-      range.value = String(shown);
+      if (document.activeElement !== number && number.value !== text) number.value = text;
+      if (range.valueAsNumber !== shown) range.value = String(shown);
     },
     setLimits({ min: lo = Number(range.min), max: hi = Number(range.max) }) {
-      range.min = number.min = lo;
-      range.max = number.max = hi;
+      if (Number(range.min) !== lo) range.min = number.min = lo;
+      if (Number(range.max) !== hi) range.max = number.max = hi;
     },
     setDisabled(disabled) {
+      if (range.disabled === disabled) return;
       range.disabled = number.disabled = disabled;
       root.classList.toggle('disabled', disabled);
     },

@@ -1,7 +1,7 @@
 // The side panel: the chosen wing (direction, tilt, size, copy, delete, repeat around the
 // stick), the copter (name, stick length, wing height, mass) and the materials.
 import { copiesOf, setField, setScaleOfCopies, setWingField } from '../state/design-ops.mjs';
-import { el } from '../views/dom.mjs';
+import { el, setText } from '../views/dom.mjs';
 import { kWingColors } from '../views/editor-draw.mjs';
 import { t } from '../i18n/i18n.mjs';
 import { directionShown_deg } from '../geometry/top-view.mjs';
@@ -143,8 +143,9 @@ export function createPanel(app) {
       );
     }
     [...list.children].forEach((button, j) => {
-      button.textContent = t('panel.wingN', { n: j + 1 });
-      button.setAttribute('aria-pressed', String(j === selected));
+      setText(button, t('panel.wingN', { n: j + 1 }));
+      const pressed = String(j === selected);
+      if (button.getAttribute('aria-pressed') !== pressed) button.setAttribute('aria-pressed', pressed);
     });
   }
 
@@ -155,7 +156,7 @@ export function createPanel(app) {
       showWingList(design, selected);
       const w = design.wings[selected];
       $('no-wing-note').hidden = Boolean(w);
-      $('no-wing-note').textContent = design.wings.length ? t('panel.chooseHint') : t('panel.noWings');
+      setText($('no-wing-note'), design.wings.length ? t('panel.chooseHint') : t('panel.noWings'));
       for (const control of Object.values(wing)) control.setDisabled(!w);
       $('repeat-count').disabled = !w;
       $('size-copies').hidden = true;
@@ -165,7 +166,7 @@ export function createPanel(app) {
         wing.scale.set(w.scale ?? 1);
         const copies = copiesOf(design, selected).length;
         $('size-copies').hidden = copies < 2;
-        $('size-copies').textContent = t('panel.sizeCopies', { count: copies });
+        setText($('size-copies'), t('panel.sizeCopies', { count: copies }));
       }
       copter.length.set(design.stick.length_mm);
       copter.height.setLimits({ max: design.stick.length_mm });
@@ -175,7 +176,7 @@ export function createPanel(app) {
       materials.boardThickness.set(design.board.thickness_mm);
       materials.boardDensity.set(design.board.density_kg_m3);
       if (document.activeElement !== nameInput) nameInput.value = design.name ?? '';
-      $('total-mass').textContent = mass ? t('panel.grams', { grams: mass.mass_kg * 1000, digits: 1 }) : '–';
+      setText($('total-mass'), mass ? t('panel.grams', { grams: mass.mass_kg * 1000, digits: 1 }) : '–');
     },
   };
 }

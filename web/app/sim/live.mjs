@@ -13,6 +13,7 @@ import { createLane } from './live-lane.mjs';
 import '../i18n/messages/flight.mjs';
 import '../i18n/messages/live.mjs';
 import { designToTop } from '../geometry/top-view.mjs';
+import { setText } from '../views/dom.mjs';
 
 const kTimingWindow = 400;
 const kTraceWindow = 4000;
@@ -163,9 +164,12 @@ export function createLive(parts) {
     if (design === current) {
       showDesign(current, selected);
       timed('verdict', () => {
-        summary.textContent = answer.problem
-          ? t('flight.cannotFlyBecause', { problem: answer.problem })
-          : problem || summaryText(design, answer.result);
+        setText(
+          summary,
+          answer.problem
+            ? t('flight.cannotFlyBecause', { problem: answer.problem })
+            : problem || summaryText(design, answer.result),
+        );
         parts.verdict?.show(design, answer.result, answer.mass);
       });
     }

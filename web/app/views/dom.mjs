@@ -15,6 +15,13 @@ export function el(tag, props = {}, content = '') {
   return node;
 }
 
+/// Sets the text of `node` unless it already says that: writing the same text again still
+/// replaces its text node, and the page is laid out again (views that follow a drag write
+/// their words every frame).
+export function setText(node, text) {
+  if (node.textContent !== text) node.textContent = text;
+}
+
 /// An SVG element with `attrs` set as attributes.
 export function svgEl(tag, attrs = {}) {
   const node = document.createElementNS(kSvgNs, tag);

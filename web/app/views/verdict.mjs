@@ -2,7 +2,7 @@
 // 2.0 s, climbs 50 cm") and, when it does not fly well, one sentence on why and what to try.
 // Past model_valid_until_s the model is rough (the core's model_limit says why); the verdict
 // says from when it stops spinning and falls, instead of trusting the rest of the curve.
-import { el } from './dom.mjs';
+import { el, setText } from './dom.mjs';
 import { formatNumber, t } from '../i18n/i18n.mjs';
 import '../i18n/messages/verdict.mjs';
 
@@ -46,7 +46,7 @@ function limitSentence(result) {
 
 /** The verdict's box in `element`: show(design, result, mass) redraws it. */
 export function createVerdict(element) {
-  const stars = el('span', { className: 'verdict-stars' });
+  const stars = el('span', { className: 'verdict-stars', role: 'img' });
   const headline = el('strong', { className: 'verdict-headline' });
   const why = el('p', { className: 'verdict-why' });
   const top = el('p', { className: 'verdict-top' });
@@ -57,12 +57,13 @@ export function createVerdict(element) {
       const v = verdictOf(design, result, mass);
       element.hidden = !v;
       if (!v) return;
-      stars.textContent = '★'.repeat(v.stars) + '☆'.repeat(5 - v.stars);
-      stars.setAttribute('aria-label', t('verdict.stars', { n: v.stars }));
-      stars.setAttribute('role', 'img');
-      headline.textContent = v.headline;
-      element.dataset.stars = String(v.stars);
-      why.textContent = [v.why, v.limit].filter(Boolean).join(' ');
+      // the words are written only where they changed: the verdict follows every flight of a drag
+      setText(stars, '★'.repeat(v.stars) + '☆'.repeat(5 - v.stars));
+      const label = t('verdict.stars', { n: v.stars });
+      if (stars.getAttribute('aria-label') !== label) stars.setAttribute('aria-label', label);
+      setText(headline, v.headline);
+      if (element.dataset.stars !== String(v.stars)) element.dataset.stars = String(v.stars);
+      setText(why, [v.why, v.limit].filter(Boolean).join(' '));
       why.hidden = !why.textContent;
     },
   };
