@@ -12,6 +12,20 @@ const harness = useHarness();
 const rank = (entry) => [entry.seq, entry.quality === 'full' ? 1 : 0];
 const before = (a, b) => a[0] < b[0] || (a[0] === b[0] && a[1] < b[1]);
 
+// a fresh page with `file` open and its full flight on the graph
+async function openSettled(file) {
+  const page = await openApp(harness);
+  await openExample(page, file);
+  await waitSettled(page);
+  return page;
+}
+
+// no errors on the page, which is then closed
+async function closeClean(page) {
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+}
+
 describe('live flight', () => {
   test('after a drag the graph shows the full flight of the final design; answers never come out of order', async () => {
     const page = await openApp(harness);
@@ -106,10 +120,37 @@ describe('live flight', () => {
     await page.context().close();
   });
 
-  test('a drag rewrites no words on the page that stay the same', async () => {
-    const page = await openApp(harness);
-    await openExample(page, 'four-blade.bamboo.json');
+  test("the graph's axes are drawn again only when the plot, the ticks or the language change", async () => {
+    const page = await openSettled('four-blade.bamboo.json');
+    const count = () =>
+      page.evaluate(() => ({
+        graph: window.__bambooApp.live.graphRenders(),
+        axes: window.__bambooApp.live.graphAxesRenders(),
+      }));
+    const start = await count();
+    // a small turn flies a new flight every move on the same axes; the "before" line that
+    // comes and goes with the gesture moves the plot down for its row in the legend
+    await swingWing(page, { step_deg: 0.2, moves: 30 });
     await waitSettled(page);
+    const dragged = await count();
+    const drawn = dragged.graph - start.graph;
+    const axesDrawn = dragged.axes - start.axes;
+    assert.ok(drawn >= 8, `the graph followed the drag (${drawn} draws)`);
+    // twice for the "before" row, once more if a tick moved
+    assert.ok(axesDrawn <= 3, `the axes were drawn ${axesDrawn} times in ${drawn} draws`);
+
+    // other words and another size need new axes
+    await page.selectOption('#language', 'ja');
+    await waitSettled(page);
+    const switched = await count();
+    assert.ok(switched.axes > dragged.axes, 'the axes are drawn again in Japanese');
+    await page.setViewportSize({ width: 1100, height: 760 });
+    await page.waitForFunction((axes) => window.__bambooApp.live.graphAxesRenders() > axes, switched.axes);
+    await closeClean(page);
+  });
+
+  test('a drag rewrites no words on the page that stay the same', async () => {
+    const page = await openSettled('four-blade.bamboo.json');
     // every text written while the wing turns, with the text it replaced
     await page.evaluate(() => {
       window.__rewrites = [];
@@ -129,8 +170,7 @@ describe('live flight', () => {
       return window.__rewrites;
     });
     assert.deepEqual(rewrites, [], 'the same words written again (each costs the page a new layout)');
-    assert.deepEqual(page.errors, []);
-    await page.context().close();
+    await closeClean(page);
   });
 
   test('past model_valid_until_s the flight is drawn faded and dashed, and said so in words', async () => {

@@ -56,7 +56,7 @@ function createLanes(handlers) {
 /// `parts`: { bamboo, graph, view3d, editor, panel, summary (element), verdict (optional),
 /// inflow() -> false for the paper's still air (optional), state() -> { current, committed,
 /// selected } }. Returns { request(), updateNow(), setView3D(v), refresh(), last,
-/// shown, settled(), retell(), graphRenders(), timings, trace, updates }.
+/// shown, settled(), retell(), graphRenders(), graphAxesRenders(), timings, trace, updates }.
 export function createLive(parts) {
   const { bamboo, graph, editor, panel, summary } = parts;
   let { view3d } = parts;
@@ -269,6 +269,8 @@ export function createLive(parts) {
   };
   /// How often the graph really drew (for the tests of "redraw only what changed").
   live.graphRenders = () => graph.renderCount?.() ?? 0;
+  /// How often the graph drew its axes again (they are kept while only the flights change).
+  live.graphAxesRenders = () => graph.axesRenderCount?.() ?? 0;
   /// Forgets every flight and flies again: the air (the coefficient model, or the wake on or
   /// off) has changed.
   live.refresh = () => {

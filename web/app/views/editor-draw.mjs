@@ -1,7 +1,7 @@
 // Paints the top view: millimetre grid, the stick end-on, the wings as cut from the board
 // (the chosen one on top), the centre of mass (green dot, paper 3) and the stroke being
 // drawn. What a drag of the chosen wing does not change is kept in a layer and copied.
-import { el } from './dom.mjs';
+import { createCachedLayer } from './cached-layer.mjs';
 import { kNearStick_mm, mountingPoint } from '../geometry/stroke.mjs';
 import { t } from '../i18n/i18n.mjs';
 import '../i18n/messages/editor.mjs';
@@ -284,7 +284,6 @@ function backKey(view, state) {
 
 function sameKey(a, b) {
   return (
-    Boolean(a) &&
     a.zoom === b.zoom &&
     a.width === b.width &&
     a.height === b.height &&
@@ -301,26 +300,13 @@ function sameKey(a, b) {
 /// a layer of its own: paint(ctx, view, state) with `state` = { design, selected, com, stroke }.
 /// `ctx` is scaled from CSS px to its canvas by a uniform factor (the pixel ratio).
 export function createTopViewPainter() {
-  const layer = el('canvas');
-  const layerCtx = layer.getContext('2d');
-  let key = null;
-  let minor = 1;
+  const back = createCachedLayer(sameKey);
   return function paint(ctx, view, state) {
-    const next = backKey(view, state);
-    const { width, height } = ctx.canvas;
-    if (!sameKey(key, next) || layer.width !== width || layer.height !== height) {
-      layer.width = width;
-      layer.height = height;
-      const scale = ctx.getTransform().a;
-      layerCtx.setTransform(scale, 0, 0, scale, 0, 0);
-      minor = paintBackLayer(layerCtx, view, state);
-      key = next;
-    }
     ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, width, height);
-    ctx.drawImage(layer, 0, 0);
+    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
     ctx.restore();
+    const minor = back.paint(ctx, backKey(view, state), (layerCtx) => paintBackLayer(layerCtx, view, state));
     paintFront(ctx, view, state, minor);
   };
 }

@@ -4,11 +4,13 @@
 // with a mark that says so; a flight still being refined (pending) is drawn lighter with a
 // small "refining" mark. Redrawn while a wing is dragged, so draw() only strokes paths and
 // text, and not at all when nothing it shows has changed: the canvas backing store is
-// resized by the ResizeObserver, never inside draw().
+// resized by the ResizeObserver, never inside draw(), and the axes (grid, ticks, titles and
+// the launch line), which a drag seldom moves, are kept in a layer of their own.
 import { roughFrom_s, sampleAtOrAfter } from '../sim/flight-validity.mjs';
 import { language, t } from '../i18n/i18n.mjs';
 import '../i18n/messages/flight.mjs';
 import '../i18n/messages/live.mjs';
+import { createCachedLayer } from './cached-layer.mjs';
 import { decimalsOf } from './tick-labels.mjs';
 
 const kFont = '12px system-ui, sans-serif';
@@ -40,8 +42,9 @@ const kStorySides = [
 const kHidesLabel = 10; // as bad as hiding this many samples of the curve
 const kHidesPoint = 1e6; // never cover the X itself
 
-/// A graph drawn into `canvas`: { draw(flights, options), renderCount() }; renderCount() says
-/// how often it really drew (a draw of what is already shown draws nothing).
+/// A graph drawn into `canvas`: { draw(flights, options), renderCount(), axesRenderCount() };
+/// renderCount() says how often it really drew (a draw of what is already shown draws
+/// nothing), axesRenderCount() how often it drew its axes again.
 /// flights: [{ label, color?, dashed?, pending?, result }] with result as returned by
 /// bamboo.simulate. options.emptyMessage replaces the hint shown when there is no flight;
 /// options.refining, when set, is written in a corner while a pending flight is shown.
@@ -52,7 +55,8 @@ export function createFlightGraph(canvas) {
   let dpr = 1;
   let last = { flights: [], options: {} };
   let renders = 0;
-  const graph = { renderCount: () => renders };
+  const axes = createCachedLayer();
+  const graph = { renderCount: () => renders, axesRenderCount: axes.renders };
 
   // size the backing store to the element in device pixels, then redraw what was shown
   const resize = (cssWidth, cssHeight) => {
@@ -79,7 +83,7 @@ export function createFlightGraph(canvas) {
       drawEmpty(ctx, width_px, height_px, options.emptyMessage ?? t('flight.drawAWing'));
       return;
     }
-    drawFlights(ctx, width_px, height_px, flights);
+    drawFlights(ctx, width_px, height_px, flights, axes);
     if (options.refining) drawRefining(ctx, width_px, height_px, options.refining);
   }
 
@@ -138,7 +142,7 @@ function niceStep(span, count) {
   return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * power;
 }
 
-function drawFlights(ctx, w, h, flights) {
+function drawFlights(ctx, w, h, flights, axes) {
   const legendRows = flights.length > 1 ? flights.length : 0;
   const top = kPad.top + legendRows * kLegendRow_px;
   const plot = { x0: kPad.left, x1: w - kPad.right, y0: top, y1: h - kPad.bottom };
@@ -161,11 +165,16 @@ function drawFlights(ctx, w, h, flights) {
   const YH = (y) => plot.y1 - ((y - ax.h0) / (ax.h1 - ax.h0)) * (plot.y1 - plot.y0);
   const YS = (s) => plot.y1 - ((s - ax.s0) / (ax.s1 - ax.s0)) * (plot.y1 - plot.y0);
 
-  drawAxes(ctx, plot, ax, { tStep, hStep, sStep }, X, YH, YS);
-
   const primary = primaryIndex(flights);
   const main = flights[primary].result;
-  const launchLabel = drawLaunchLine(ctx, plot, YH, main.height_m[0]);
+  const launch_m = main.height_m[0];
+  // the axes and the launch line, drawn again only when the plot, a tick, the launch height
+  // or the language changed
+  const axesKey = { w, h, top, ...ax, tStep, hStep, sStep, launch_m, language: language() };
+  const launchLabel = axes.paint(ctx, axesKey, (layer) => {
+    drawAxes(layer, plot, ax, { tStep, hStep, sStep }, X, YH, YS);
+    return drawLaunchLine(layer, plot, YH, launch_m);
+  });
 
   ctx.save();
   ctx.beginPath();
