@@ -31,8 +31,11 @@ export function createCachedLayer(same = sameFields) {
         key = next;
         renders++;
       }
+      // the layer covers the whole canvas: its pixels replace what was there, a plain copy
+      // rather than a blend of every pixel
       ctx.save();
       ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.globalCompositeOperation = 'copy';
       ctx.drawImage(layer, 0, 0);
       ctx.restore();
       return value;
