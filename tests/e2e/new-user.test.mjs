@@ -184,6 +184,10 @@ describe('a new user', () => {
     await page.click('#undo');
     await page.click('#undo');
     assert.equal((await appState(page)).design.launch, undefined, 'undo takes both edits back');
+    // the words follow the launch (they are kept while other edits leave it alone)
+    assert.match(await page.textContent('#launch summary'), /from 1\.5 m, 25 turns a second/);
+    await page.selectOption('#language', 'ja');
+    assert.doesNotMatch(await page.textContent('#launch summary'), /turns a second/);
     await page.context().close();
   });
 

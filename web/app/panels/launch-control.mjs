@@ -4,7 +4,7 @@
 // so it is undoable like any edit; without it the core flies the paper's launch.
 import { setField } from '../state/design-ops.mjs';
 import { el, setText } from '../views/dom.mjs';
-import { formatNumber, t, translated } from '../i18n/i18n.mjs';
+import { formatNumber, language, t, translated } from '../i18n/i18n.mjs';
 import '../i18n/messages/launch.mjs';
 import { createNumberControl } from './number-control.mjs';
 
@@ -56,8 +56,12 @@ export function createLaunchControl(slot, app) {
     presets.append(button);
   }
 
+  let shown = null; // { launch, language } of the words on screen
   return {
     show(design) {
+      // an edit of anything else (each frame of a wing's drag) shares the launch object
+      if (shown && shown.launch === design.launch && shown.language === language()) return;
+      shown = { launch: design.launch, language: language() };
       const launch = launchOf(design);
       spin.set(launch.spin_rad_s);
       height.set(launch.height_m);

@@ -83,9 +83,9 @@ export function createNumberControl(
   return {
     element: root,
     /// Shows a stored value (without firing any callback).
-    // a value, a limit or a state the control already has is not written again: the panel
-    // shows every control on every frame of a drag, and each write restyles the page
     set(value) {
+      // a value, a limit or a state the control already has is not written again: the panel
+      // shows every control on every frame of a drag, and each write restyles the page
       const shown = toShown(value);
       const text = String(Number(shown.toFixed(decimals)));
       // leave the box alone while the user types in it
