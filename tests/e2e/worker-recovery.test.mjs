@@ -62,6 +62,13 @@ ${await response.text()}`;
   return pattern;
 }
 
+// page.route never sees a request that the app's service worker answers, and once it has
+// installed (seconds after start) it answers the worker script's: the page of a test that
+// rewrites the script has none
+function contextWithoutServiceWorker() {
+  return harness.browser.newContext({ viewport: { width: 1366, height: 768 }, serviceWorkers: 'block' });
+}
+
 // waits until the panel is back: not running, status hidden, every button usable; returns the
 // message with its Details line (a panel may keep the reason there, under plain words)
 async function expectRecovered(page, panel, what) {
@@ -81,7 +88,7 @@ async function expectRecovered(page, panel, what) {
 describe('dead workers', () => {
   for (const [name, panel] of Object.entries(panels)) {
     test(`${name}: a worker that throws mid-run is noticed and the next run works`, async () => {
-      const page = await openApp(harness);
+      const page = await openApp(harness, { context: await contextWithoutServiceWorker() });
       const crashing = await makeWorkerThrow(page, name);
       await panel.prepare(page);
       await panel.start(page);
