@@ -13,6 +13,7 @@ import { createLane } from './live-lane.mjs';
 import '../i18n/messages/flight.mjs';
 import '../i18n/messages/live.mjs';
 import { designToTop } from '../geometry/top-view.mjs';
+import { setText } from '../views/dom.mjs';
 
 const kTimingWindow = 400;
 const kTraceWindow = 4000;
@@ -55,7 +56,7 @@ function createLanes(handlers) {
 /// `parts`: { bamboo, graph, view3d, editor, panel, summary (element), verdict (optional),
 /// inflow() -> false for the paper's still air (optional), state() -> { current, committed,
 /// selected } }. Returns { request(), updateNow(), setView3D(v), refresh(), last,
-/// shown, settled(), retell(), graphRenders(), timings, trace, updates }.
+/// shown, settled(), retell(), graphRenders(), graphAxesRenders(), timings, trace, updates }.
 export function createLive(parts) {
   const { bamboo, graph, editor, panel, summary } = parts;
   let { view3d } = parts;
@@ -163,9 +164,12 @@ export function createLive(parts) {
     if (design === current) {
       showDesign(current, selected);
       timed('verdict', () => {
-        summary.textContent = answer.problem
-          ? t('flight.cannotFlyBecause', { problem: answer.problem })
-          : problem || summaryText(design, answer.result);
+        setText(
+          summary,
+          answer.problem
+            ? t('flight.cannotFlyBecause', { problem: answer.problem })
+            : problem || summaryText(design, answer.result),
+        );
         parts.verdict?.show(design, answer.result, answer.mass);
       });
     }
@@ -265,6 +269,8 @@ export function createLive(parts) {
   };
   /// How often the graph really drew (for the tests of "redraw only what changed").
   live.graphRenders = () => graph.renderCount?.() ?? 0;
+  /// How often the graph drew its axes again (they are kept while only the flights change).
+  live.graphAxesRenders = () => graph.axesRenderCount?.() ?? 0;
   /// Forgets every flight and flies again: the air (the coefficient model, or the wake on or
   /// off) has changed.
   live.refresh = () => {
