@@ -266,7 +266,7 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
     for (int k = 0; k < m; ++k) {
       double ta = std::fabs(alpha[k]) * alpha_step_inv;
       double tr = (re[k] - reynolds_min) * reynolds_step_inv;
-      inside[k] = (tr > 0.0) & (tr < reynolds_last) ? 1.0 : 0.0;
+      inside[k] = ((tr > 0.0) & (tr < reynolds_last)) ? 1.0 : 0.0;
       ta = ta > 0.0 ? ta : 0.0;
       tr = tr > 0.0 ? tr : 0.0;
       ta = ta < alpha_last ? ta : alpha_last;
