@@ -112,7 +112,8 @@ class CoefficientTable {
     double *cd_per_rad, *cl_per_rad, *cd_per_reynolds, *cl_per_reynolds;
   };
   /// operator() (and slopes() when `slopes` is given) at n points at once, the same numbers,
-  /// in passes without branches that the compiler vectorises: the simulator's element batches.
+  /// without branches: the cells found for all points in a pass the compiler vectorises, then
+  /// each cell's (c_d, c_l) blended as one two-lane pair. The simulator's element batches.
   void lookup(int n, const double* alpha_rad, const double* reynolds, double* cd, double* cl,
               const SlopeArrays* slopes = nullptr) const;
   const AeroModel& model() const { return model_; }

@@ -13,11 +13,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace bamboo {
 namespace {
 
 constexpr double kHalfPi = 0.5 * kPi;
+
+// a node's (c_d, c_l) in one two-lane vector (a vector extension of g++ and clang: SSE2
+// natively, wasm SIMD under Emscripten); arithmetic is lane by lane, as for two doubles
+typedef double Pair __attribute__((vector_size(16)));
+inline Pair pair(const AeroCoefficients& c) {
+  Pair p;
+  std::memcpy(&p, &c, sizeof p);
+  return p;
+}
 constexpr int kMaxRefinements = 3;  // grid sizes tried after the first
 
 // both models at a = |alpha| in [0, pi/2] and an already clamped Re
@@ -278,41 +288,27 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
       fr[k] = tr - ir;
       sign[k] = std::copysign(1.0, alpha[k]);
     }
-    // the cells' corners (the only loads that cannot be vector loads)
-    double d00[kChunk], d01[kChunk], d10[kChunk], d11[kChunk];
-    double l00[kChunk], l01[kChunk], l10[kChunk], l11[kChunk];
+    // each cell's four nodes, a node's (c_d, c_l) as one pair: both blended at once, lane by
+    // lane in operator()'s and slopes()' order of operations
     for (int k = 0; k < m; ++k) {
       const AeroCoefficients* c00 = grid + corner[k];
       const AeroCoefficients* c10 = c00 + stride;
-      d00[k] = c00[0].cd;
-      d01[k] = c00[1].cd;
-      d10[k] = c10[0].cd;
-      d11[k] = c10[1].cd;
-      l00[k] = c00[0].cl;
-      l01[k] = c00[1].cl;
-      l10[k] = c10[0].cl;
-      l11[k] = c10[1].cl;
-    }
-    // bilinear, in operator()'s order of operations
-    for (int k = 0; k < m; ++k) {
-      const double w00 = (1.0 - fa[k]) * (1.0 - fr[k]), w01 = (1.0 - fa[k]) * fr[k];
-      const double w10 = fa[k] * (1.0 - fr[k]), w11 = fa[k] * fr[k];
-      cd[start + k] = w00 * d00[k] + w01 * d01[k] + w10 * d10[k] + w11 * d11[k];
-      cl[start + k] = sign[k] * (w00 * l00[k] + w01 * l01[k] + w10 * l10[k] + w11 * l11[k]);
-    }
-    if (!slopes) continue;
-    // the cell's slopes, in slopes()' order of operations
-    for (int k = 0; k < m; ++k) {
+      const Pair n00 = pair(c00[0]), n01 = pair(c00[1]), n10 = pair(c10[0]), n11 = pair(c10[1]);
+      const double a = fa[k], r = fr[k];
+      const double w00 = (1.0 - a) * (1.0 - r), w01 = (1.0 - a) * r;
+      const double w10 = a * (1.0 - r), w11 = a * r;
+      const Pair blend = w00 * n00 + w01 * n01 + w10 * n10 + w11 * n11;
+      cd[start + k] = blend[0];
+      cl[start + k] = sign[k] * blend[1];
+      if (!slopes) continue;
       const double da = alpha_step_inv;
       const double dr = inside[k] * reynolds_step_inv;
-      const double a = fa[k], r = fr[k];
-      slopes->cd_per_rad[start + k] =
-          sign[k] * da * ((1.0 - r) * (d10[k] - d00[k]) + r * (d11[k] - d01[k]));
-      slopes->cl_per_rad[start + k] = da * ((1.0 - r) * (l10[k] - l00[k]) + r * (l11[k] - l01[k]));
-      slopes->cd_per_reynolds[start + k] =
-          dr * ((1.0 - a) * (d01[k] - d00[k]) + a * (d11[k] - d10[k]));
-      slopes->cl_per_reynolds[start + k] =
-          sign[k] * dr * ((1.0 - a) * (l01[k] - l00[k]) + a * (l11[k] - l10[k]));
+      const Pair along_alpha = (1.0 - r) * (n10 - n00) + r * (n11 - n01);
+      const Pair along_reynolds = (1.0 - a) * (n01 - n00) + a * (n11 - n10);
+      slopes->cd_per_rad[start + k] = sign[k] * da * along_alpha[0];
+      slopes->cl_per_rad[start + k] = da * along_alpha[1];
+      slopes->cd_per_reynolds[start + k] = dr * along_reynolds[0];
+      slopes->cl_per_reynolds[start + k] = sign[k] * dr * along_reynolds[1];
     }
   }
 }
