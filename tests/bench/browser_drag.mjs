@@ -5,7 +5,9 @@
 //    coarse flight from the live worker arrives), how long the coarse flight takes to reach
 //    the graph, and the full flight after the drag rests; at 1x and with the CPU throttled
 //    4x (Chromium's Emulation.setCPUThrottlingRate over a CDP session, roughly a classroom
-//    Chromebook), for the four-blade example and a 16-wing design of 1000 points a wing,
+//    Chromebook), for the four-blade example and a 16-wing design of 1000 points a wing;
+//    the four-blade also with one move dispatched in the page each frame, as a finger's
+//    moves arrive (the CDP moves are slower than that at 4x),
 //  - the wasm file size and heap after opening every example,
 //  - wasm simulate in the page against the native build in the same run: the same design
 //    file, the same 4-second flight as tests/bench/wasm_vs_native.mjs (flight_bench's), both
@@ -21,7 +23,7 @@ import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { openApp, root, startHarness, swingWing } from '../e2e/harness.mjs';
+import { openApp, root, startHarness, swingWing, toClient } from '../e2e/harness.mjs';
 import { bigDesign } from './big-design.mjs';
 import { DESIGN, FLIGHT, median, runNativeRound } from './wasm_vs_native.mjs';
 
@@ -83,10 +85,36 @@ async function pageSimulateRound(page, flight) {
     { flight, warmup: kSimWarmup, repeats: kSimRepeats },
   );
 }
-// swings wing 0 about the stick, each pointermove waiting for the frame it triggers; then per
-// move the main thread's ms and the coarse flight's latency
-async function dragRun(page, moves) {
-  await swingWing(page, { step_deg: 0.9, moves: kWarmupMoves + moves });
+// swings wing 0 about the stick as a finger does: pressed by the mouse, then one pointermove
+// per displayed frame, dispatched in the page (each CDP mouse move is a round trip, which at
+// 4x is slower than the live path's refine delay, so every move would also get its full flight)
+async function swingWingPaced(page, { step_deg, moves }) {
+  const wing = await page.evaluate(() => window.__bambooApp.design.wings[0]);
+  const reach = 0.6 * Math.max(...wing.outline_mm.map(([x]) => x));
+  const points = [];
+  for (let i = 0; i <= moves; i++) {
+    const rad = ((wing.mounting_direction_deg + i * step_deg) * Math.PI) / 180;
+    points.push(await toClient(page, [reach * Math.cos(rad), reach * Math.sin(rad)]));
+  }
+  await page.mouse.move(points[0].x, points[0].y);
+  await page.mouse.down();
+  await page.evaluate(async (path) => {
+    const canvas = document.getElementById('editor');
+    for (const p of path.slice(1)) {
+      await new Promise(requestAnimationFrame);
+      const move = { pointerId: 1, pointerType: 'mouse', isPrimary: true, buttons: 1, bubbles: true };
+      canvas.dispatchEvent(new PointerEvent('pointermove', { ...move, clientX: p.x, clientY: p.y }));
+    }
+    await new Promise(requestAnimationFrame);
+  }, points);
+  await page.mouse.up();
+}
+
+// swings wing 0 about the stick, each CDP pointermove waiting for the frame it triggers (or, paced,
+// one move per frame); then per move the main thread's ms and the coarse flight's latency
+async function dragRun(page, moves, { paced = false } = {}) {
+  const swing = paced ? swingWingPaced : swingWing;
+  await swing(page, { step_deg: 0.9, moves: kWarmupMoves + moves });
   await page.waitForFunction(() => window.__bambooApp.live.settled(), null, { timeout: kBigTimeout_ms });
   const timings = await page.evaluate(() => window.__bambooApp.live.timings.slice());
   const lastSeq = Math.max(...timings.map((x) => x.seq));
@@ -196,6 +224,12 @@ try {
   for (const rate of kThrottleRates) {
     await cdp.send('Emulation.setCPUThrottlingRate', { rate });
     drags.push({ rate, design: 'four-blade', ...(await dragRun(page, kMoves)) });
+    drags.push({
+      rate,
+      design: 'four-blade',
+      paced: true,
+      ...(await dragRun(page, kMoves, { paced: true })),
+    });
     console.error(`four-blade at ${rate}x done`);
   }
   // the large design: put in place as an edit (opening it would add the core's validation
@@ -248,7 +282,7 @@ try {
     ],
   ];
   for (const d of drags) {
-    const at = `${d.design}, ${d.rate}x CPU`;
+    const at = `${d.design}${d.paced ? ' (a move a frame)' : ''}, ${d.rate}x CPU`;
     const big = d.design !== 'four-blade';
     rows.push(
       [
