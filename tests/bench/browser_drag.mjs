@@ -23,7 +23,7 @@ import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { openApp, root, startHarness, swingWing, toClient } from '../e2e/harness.mjs';
+import { openApp, root, startHarness, swingWing } from '../e2e/harness.mjs';
 import { bigDesign } from './big-design.mjs';
 import { DESIGN, FLIGHT, median, runNativeRound } from './wasm_vs_native.mjs';
 
@@ -85,36 +85,10 @@ async function pageSimulateRound(page, flight) {
     { flight, warmup: kSimWarmup, repeats: kSimRepeats },
   );
 }
-// swings wing 0 about the stick as a finger does: pressed by the mouse, then one pointermove
-// per displayed frame, dispatched in the page (each CDP mouse move is a round trip, which at
-// 4x is slower than the live path's refine delay, so every move would also get its full flight)
-async function swingWingPaced(page, { step_deg, moves }) {
-  const wing = await page.evaluate(() => window.__bambooApp.design.wings[0]);
-  const reach = 0.6 * Math.max(...wing.outline_mm.map(([x]) => x));
-  const points = [];
-  for (let i = 0; i <= moves; i++) {
-    const rad = ((wing.mounting_direction_deg + i * step_deg) * Math.PI) / 180;
-    points.push(await toClient(page, [reach * Math.cos(rad), reach * Math.sin(rad)]));
-  }
-  await page.mouse.move(points[0].x, points[0].y);
-  await page.mouse.down();
-  await page.evaluate(async (path) => {
-    const canvas = document.getElementById('editor');
-    for (const p of path.slice(1)) {
-      await new Promise(requestAnimationFrame);
-      const move = { pointerId: 1, pointerType: 'mouse', isPrimary: true, buttons: 1, bubbles: true };
-      canvas.dispatchEvent(new PointerEvent('pointermove', { ...move, clientX: p.x, clientY: p.y }));
-    }
-    await new Promise(requestAnimationFrame);
-  }, points);
-  await page.mouse.up();
-}
-
 // swings wing 0 about the stick, each CDP pointermove waiting for the frame it triggers (or, paced,
 // one move per frame); then per move the main thread's ms and the coarse flight's latency
 async function dragRun(page, moves, { paced = false } = {}) {
-  const swing = paced ? swingWingPaced : swingWing;
-  await swing(page, { step_deg: 0.9, moves: kWarmupMoves + moves });
+  await swingWing(page, { step_deg: 0.9, moves: kWarmupMoves + moves, inPage: paced });
   await page.waitForFunction(() => window.__bambooApp.live.settled(), null, { timeout: kBigTimeout_ms });
   const timings = await page.evaluate(() => window.__bambooApp.live.timings.slice());
   const lastSeq = Math.max(...timings.map((x) => x.seq));

@@ -166,23 +166,39 @@ export function wingStroke(deg = 0, reach_mm = 80, halfWidth_mm = 14) {
   return points;
 }
 
+// one pointermove a frame through `path` (client points), dispatched by the page itself
+async function movePointerEachFrame(path) {
+  const canvas = document.getElementById('editor');
+  const move = { pointerId: 1, pointerType: 'mouse', isPrimary: true, buttons: 1, bubbles: true };
+  for (const p of path) {
+    await new Promise(requestAnimationFrame);
+    canvas.dispatchEvent(new PointerEvent('pointermove', { ...move, clientX: p.x, clientY: p.y }));
+  }
+  await new Promise(requestAnimationFrame);
+}
+
 /// Presses wing 0 of the design shown half-way out and swings it about the stick by `step_deg`
 /// a move, `moves` times, then lets go. With `waitFrames` each move waits for the frame it
-/// triggers, as a hand-held drag would; without, the moves come faster than the frames.
-export async function swingWing(page, { step_deg, moves, waitFrames = true }) {
+/// triggers, as a hand-held drag would; without, the moves come faster than the frames. With
+/// `inPage` the page dispatches the moves itself, one a frame, as a finger's arrive (a CDP
+/// mouse move is a round trip, slower than a frame on a throttled CPU).
+export async function swingWing(page, { step_deg, moves, waitFrames = true, inPage = false }) {
   const wing = await page.evaluate(() => window.__bambooApp.design.wings[0]);
   const reach = 0.6 * Math.max(...wing.outline_mm.map(([x]) => x));
-  const at = (deg) => {
-    const rad = ((wing.mounting_direction_deg + deg) * Math.PI) / 180;
-    return toClient(page, [reach * Math.cos(rad), reach * Math.sin(rad)]);
-  };
-  const p0 = await at(0);
-  await page.mouse.move(p0.x, p0.y);
+  const path = [];
+  for (let i = 0; i <= moves; i++) {
+    const rad = ((wing.mounting_direction_deg + i * step_deg) * Math.PI) / 180;
+    path.push(await toClient(page, [reach * Math.cos(rad), reach * Math.sin(rad)]));
+  }
+  await page.mouse.move(path[0].x, path[0].y);
   await page.mouse.down();
-  for (let i = 1; i <= moves; i++) {
-    const p = await at(i * step_deg);
-    await page.mouse.move(p.x, p.y);
-    if (waitFrames) await page.evaluate(() => new Promise(requestAnimationFrame));
+  if (inPage) {
+    await page.evaluate(movePointerEachFrame, path.slice(1));
+  } else {
+    for (const p of path.slice(1)) {
+      await page.mouse.move(p.x, p.y);
+      if (waitFrames) await page.evaluate(() => new Promise(requestAnimationFrame));
+    }
   }
   await page.mouse.up();
 }
