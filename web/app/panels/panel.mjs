@@ -1,7 +1,7 @@
 // The side panel: the chosen wing (direction, tilt, size, copy, delete, repeat around the
 // stick), the copter (name, stick length, wing height, mass) and the materials.
 import { copiesOf, setField, setScaleOfCopies, setWingField } from '../state/design-ops.mjs';
-import { el, setText } from '../views/dom.mjs';
+import { el, setAttr, setText } from '../views/dom.mjs';
 import { kWingColors } from '../views/editor-draw.mjs';
 import { t } from '../i18n/i18n.mjs';
 import { directionShown_deg } from '../geometry/top-view.mjs';
@@ -144,8 +144,7 @@ export function createPanel(app) {
     }
     [...list.children].forEach((button, j) => {
       setText(button, t('panel.wingN', { n: j + 1 }));
-      const pressed = String(j === selected);
-      if (button.getAttribute('aria-pressed') !== pressed) button.setAttribute('aria-pressed', pressed);
+      setAttr(button, 'aria-pressed', String(j === selected));
     });
   }
 

@@ -22,6 +22,12 @@ export function setText(node, text) {
   if (node.textContent !== text) node.textContent = text;
 }
 
+/// Sets attribute `name` of `node` unless it already has that value (as setText, for the
+/// attributes a drag's views write every frame).
+export function setAttr(node, name, value) {
+  if (node.getAttribute(name) !== value) node.setAttribute(name, value);
+}
+
 /// An SVG element with `attrs` set as attributes.
 export function svgEl(tag, attrs = {}) {
   const node = document.createElementNS(kSvgNs, tag);

@@ -302,10 +302,7 @@ function sameKey(a, b) {
 export function createTopViewPainter() {
   const back = createCachedLayer(sameKey);
   return function paint(ctx, view, state) {
-    ctx.save();
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-    ctx.restore();
+    // the layer's copy replaces every pixel of the canvas: nothing to clear first
     const minor = back.paint(ctx, backKey(view, state), (layerCtx) => paintBackLayer(layerCtx, view, state));
     paintFront(ctx, view, state, minor);
   };

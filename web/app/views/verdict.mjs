@@ -2,7 +2,7 @@
 // 2.0 s, climbs 50 cm") and, when it does not fly well, one sentence on why and what to try.
 // Past model_valid_until_s the model is rough (the core's model_limit says why); the verdict
 // says from when it stops spinning and falls, instead of trusting the rest of the curve.
-import { el, setText } from './dom.mjs';
+import { el, setAttr, setText } from './dom.mjs';
 import { formatNumber, t } from '../i18n/i18n.mjs';
 import '../i18n/messages/verdict.mjs';
 
@@ -59,10 +59,9 @@ export function createVerdict(element) {
       if (!v) return;
       // the words are written only where they changed: the verdict follows every flight of a drag
       setText(stars, '★'.repeat(v.stars) + '☆'.repeat(5 - v.stars));
-      const label = t('verdict.stars', { n: v.stars });
-      if (stars.getAttribute('aria-label') !== label) stars.setAttribute('aria-label', label);
+      setAttr(stars, 'aria-label', t('verdict.stars', { n: v.stars }));
       setText(headline, v.headline);
-      if (element.dataset.stars !== String(v.stars)) element.dataset.stars = String(v.stars);
+      setAttr(element, 'data-stars', String(v.stars));
       setText(why, [v.why, v.limit].filter(Boolean).join(' '));
       why.hidden = !why.textContent;
     },
