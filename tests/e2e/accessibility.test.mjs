@@ -74,13 +74,22 @@ describe('accessibility', () => {
     await page.evaluate(
       () => window.__bambooApp.editor && document.querySelector('#wing-list button').focus(),
     );
+    // frames come late, as while a slow machine compiles the 3D view: the copies field and Make
+    // must not wait for the next frame to come on
+    await page.evaluate(() => {
+      const frame = window.requestAnimationFrame;
+      window.requestAnimationFrame = (draw) => setTimeout(() => frame(draw), 400);
+    });
     await page.keyboard.press('Enter');
     assert.equal(await page.evaluate(() => window.__bambooApp.selected), 0);
     await page.focus('#repeat-count');
+    assert.equal(
+      await page.evaluate(() => document.activeElement.id),
+      'repeat-count',
+      'the copies field takes the focus',
+    );
     await page.keyboard.press('Control+A');
     await page.keyboard.type('3');
-    // Make is enabled once the chosen wing has reached the panel (Tab skips a disabled button)
-    await page.waitForFunction(() => !document.querySelector('#repeat-wing').disabled);
     await page.keyboard.press('Tab');
     assert.equal(await page.evaluate(() => document.activeElement.id), 'repeat-wing', 'Tab reaches Make');
     await page.keyboard.press('Enter');

@@ -157,7 +157,6 @@ export function createPanel(app) {
       $('no-wing-note').hidden = Boolean(w);
       setText($('no-wing-note'), design.wings.length ? t('panel.chooseHint') : t('panel.noWings'));
       for (const control of Object.values(wing)) control.setDisabled(!w);
-      $('repeat-count').disabled = !w;
       $('size-copies').hidden = true;
       if (w) {
         wing.direction.set(directionShown_deg(w.mounting_direction_deg));

@@ -1,6 +1,7 @@
 // Puts the actions (actions.mjs) on the page: each one's button runs it and is disabled
-// while it is not available, and each key binding runs it where it is heard (the page, or
-// the editor canvas when it has the focus).
+// while it is not available, together with the fields it reads (at the same moment, so that
+// a keyboard user never finds the button on and its field still off), and each key binding
+// runs it where it is heard (the page, or the editor canvas when it has the focus).
 
 /// Wires `actions`; returns { byName, editorKey(event) -> true when handled, refresh() (the
 /// buttons follow what is available) }.
@@ -27,8 +28,12 @@ export function bindActions(actions) {
     byName,
     editorKey: (event) => run('editor', event),
     refresh() {
-      for (const action of withButtons)
-        if (action.available) document.getElementById(action.button).disabled = !isAvailable(action);
+      for (const action of withButtons) {
+        if (!action.available) continue;
+        const disabled = !isAvailable(action);
+        for (const id of [action.button, ...(action.fields ?? [])])
+          document.getElementById(id).disabled = disabled;
+      }
     },
   };
 }

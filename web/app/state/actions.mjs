@@ -1,8 +1,9 @@
 // Everything the user can do to the design, listed in one place as named actions (in the
 // style of Excalidraw's actions): { name, perform(arg), button? (the id of its button),
-// keyTest?(event) (its key binding), scope ('page' or 'editor': where the key is heard),
-// available?() (false: its button is disabled and its key does nothing) }. A button, a
-// key and a test call the same perform. action-keys.mjs wires them to the page.
+// fields? (ids of the inputs it reads, enabled with its button), keyTest?(event) (its key
+// binding), scope ('page' or 'editor': where the key is heard), available?() (false: its
+// button is disabled and its key does nothing) }. A button, a key and a test call the same
+// perform. action-keys.mjs wires them to the page.
 import { addWing, duplicateWing, newDesign, removeWing, repeatAround, setWingField } from './design-ops.mjs';
 import { designText, download, fileNameFor } from '../io/files.mjs';
 import { t } from '../i18n/i18n.mjs';
@@ -108,6 +109,7 @@ export function createActions(app) {
     {
       name: 'repeatWing',
       button: 'repeat-wing',
+      fields: ['repeat-count'],
       available: () => Boolean(chosen()),
       perform: (count = Number(document.getElementById('repeat-count').value)) =>
         tryEdit(
