@@ -67,10 +67,10 @@ val mass_properties_value(const bamboo::MassProperties& props) {
 /// NaN launch fields mean the design's own launch, or the paper's; the names and units are
 /// those of `bamboo simulate`). The ranges are checked by the core's validate.
 struct SimulateOptions {
-  double duration_s = 10.0;
-  double dt_s = 0.01;
-  double tolerance = 1e-6;
-  double sample_interval_s = 0.01;
+  double duration_s = bamboo::SimulationSettings{}.duration_s;
+  double dt_s = bamboo::SimulationSettings{}.dt_s;
+  double tolerance = bamboo::SimulationSettings{}.tolerance;
+  double sample_interval_s = bamboo::SimulationSettings{}.sample_interval_s;
   double omega_rad_s = 160.0;
   double tilt_deg = 5.0;
   double height_m = 1.5;

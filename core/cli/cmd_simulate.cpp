@@ -101,7 +101,7 @@ int run(const Args& args) {
 
 const Registration kSimulate{
     {"simulate",
-     "simulate DESIGN [--aero F] [--duration 10] [--dt 0.01] [--tolerance 1e-6] [--omega 160] "
+     "simulate DESIGN [--aero F] [--duration 10] [--dt 0.02] [--tolerance 1e-5] [--omega 160] "
      "[--tilt-deg 5] [--height 1.5] [--no-aero] [--no-gravity] [--no-inflow] [--elements 10] "
      "[--sample-interval 0.01]",
      "The flight to the ground from a hand launch: the design's own \"launch\" or the paper's "

@@ -7,13 +7,23 @@
 // reductions run in SSE2 lanes natively but scalar in wasm, which reorders a few sums. So:
 //  - mass properties are a few dozen operations deep: relative 1e-9 of each quantity's
 //    scale leaves six orders of margin over the ~1e-15 seen;
-//  - a flight is hundreds of adaptive RK4 steps whose round-off differences can grow along
-//    the flight (tumbling designs amplify them): seen 5e-15 m on heights for stable designs
+//  - a flight is hundreds of RK4 steps whose round-off differences can grow along the flight
+//    (tumbling designs amplify them). Sample by sample it is compared on steps that are all
+//    accepted at their full length (2.5 ms at a tolerance of 1e-2: no example retries a step,
+//    where at 5 ms the tumbling one retries one), so both builds take the same steps: seen 5e-15 m on heights for stable designs
 //    and 5e-12 m, 4e-10 of the spin and 4e-8 degrees of tilt for intermediate-axis. The
 //    bounds, 1e-6 m on heights and positions, 1e-6 of the launch spin, 1e-6 degrees of tilt
 //    and 1e-9 s on times, keep 25x margin on the worst case and are still far below anything
 //    visible. A larger gap means the two builds run different code or settings (a stale
-//    build, or a default restated on one side), which is what this test is for.
+//    build, or a default restated on one side), which is what this test is for;
+//  - at the default settings the step adapts, and a step whose error estimate lies within
+//    round-off of the tolerance can be accepted by one build and retried shorter by the other
+//    (the traditional toy: 798 steps in wasm, 799 natively). From there the two flights differ
+//    by that step's error, at most the tolerance (1e-5 m, m/s, rad), carried on: measured
+//    1.2e-6 s on its time aloft, 4e-6 m on heights and 0.007 degrees of tilt near touchdown.
+//    So the default flight is held to its ending, its time aloft and failure within 1e-4 s
+//    and its peak within 1e-4 m (ten step tolerances; the flights' own error against a far
+//    finer step is up to 4e-4 s, docs/model.md).
 // Mirrors tests/core/mass_test.cpp (MassTest.PrincipalAxesAreOrthonormalAndOrdered) and
 // tests/core/flight_test.cpp, but across the native/wasm boundary.
 import assert from 'node:assert/strict';
@@ -34,6 +44,9 @@ const kTiltTol_deg = 1e-6;
 // its height, position and spin still meet the tolerances above.
 const kTumblingTiltTol_deg = 1e-4;
 const kTimeTol_s = 1e-9; // flight and failure times (interpolated within one step)
+const kFixedSteps = { dt_s: 0.0025, tolerance: 1e-2 }; // every step accepted at its full length
+const kAdaptiveTimeTol_s = 1e-4; // default settings: a step decision may differ (see above)
+const kAdaptiveHeightTol_m = 1e-4;
 
 function scale(values) {
   return Math.max(...values.flat().map(Math.abs), Number.MIN_VALUE);
@@ -93,11 +106,35 @@ for (const design of exampleDesigns()) {
   );
 
   test(
-    `${design.name}: default flight matches bamboo simulate`,
+    `${design.name}: default flight ends as bamboo simulate's, at the same time and peak`,
     { skip: !haveCli && noCliReason },
     async () => {
       const native = cli('simulate', design.path);
       const wasm = (await bamboo()).simulate(design.text);
+      for (const key of ['failed', 'landed', 'end_reason', 'model_limit'])
+        assert.equal(wasm[key], native[key], key);
+      const near = (key, tol) =>
+        assert.ok(Math.abs(wasm[key] - native[key]) <= tol, `${key}: ${wasm[key]} vs ${native[key]}`);
+      near('flight_time_s', kAdaptiveTimeTol_s);
+      near('model_valid_until_s', kAdaptiveTimeTol_s);
+      if (native.failed) near('failure_time_s', kAdaptiveTimeTol_s);
+      near('max_height_m', kAdaptiveHeightTol_m);
+    },
+  );
+
+  test(
+    `${design.name}: flight on fixed steps matches bamboo simulate sample by sample`,
+    { skip: !haveCli && noCliReason },
+    async () => {
+      const native = cli(
+        'simulate',
+        design.path,
+        '--dt',
+        String(kFixedSteps.dt_s),
+        '--tolerance',
+        String(kFixedSteps.tolerance),
+      );
+      const wasm = (await bamboo()).simulate(design.text, kFixedSteps);
       for (const key of ['failed', 'landed', 'end_reason']) assert.equal(wasm[key], native[key], key);
       assert.ok(Math.abs(wasm.flight_time_s - native.flight_time_s) <= kTimeTol_s, 'flight_time_s');
       assert.equal(wasm.failure_time_s === null, native.failure_time_s === null, 'failure_time_s null');

@@ -57,9 +57,9 @@ Launch launch_of(const Design& design);
 
 struct SimulationSettings {
   double duration_s = 10.0;         // time limit
-  double dt_s = 0.01;               // largest RK4 step; steps shrink to meet `tolerance`
-  double tolerance = 1e-6;          // local error per step (m, m/s, rad, share of |L| at launch)
-  double sample_interval_s = 0.01;  // trajectory output spacing; steps land on sample times
+  double dt_s = 0.02;               // largest RK4 step; steps shrink to meet `tolerance`
+  double tolerance = 1e-5;          // local error per step (m, m/s, rad, share of |L| at launch)
+  double sample_interval_s = 0.01;  // trajectory output spacing, read off each step's cubic
   bool aerodynamics = true;
   bool gravity = true;
   bool inflow = true;  // the rotor's wake; false: the paper's still air
