@@ -137,7 +137,8 @@ TEST(FlightTest, ConvergesInTimeStep) {
           Launch wobbled = paper_launch();
           wobbled.omega_rad_s[axis] += sign * kWobbleShare * wobbled.omega_rad_s.norm();
           spread = std::max(
-              spread, std::abs(simulate(model, default_table(), wobbled, s).max_height_m - peaks[3]));
+              spread,
+              std::abs(simulate(model, default_table(), wobbled, s).max_height_m - peaks[3]));
         }
       }
       tol = spread;
