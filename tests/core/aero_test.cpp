@@ -270,8 +270,10 @@ TEST(Aero, TableIsFiniteForAnyInput) {
   EXPECT_NEAR(table(0.3 + 2.0 * kPi, 1.0e4).cl, table(0.3, 1.0e4).cl, kCoefficientTableTol);
 }
 
-// the simulator's batched lookup gives exactly what the lookups one by one give, in batches
-// longer than its chunk, with and without half turns, NaN and Re outside the range among them
+// the simulator's batched lookup, given tan(alpha / 2), gives exactly what the lookups one by
+// one give for alpha, in batches longer than its chunk, with and without half turns (folded
+// before the batch, as the flow never has them), a tangent beyond 1 (the 90 degree end), NaN
+// and Re outside the range among them
 TEST(Aero, TableLookupOfABatchIsTheLookupsOneByOne) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const AeroModel& model : {default_aero_model(), eight_center_rbf()}) {
@@ -288,11 +290,13 @@ TEST(Aero, TableLookupOfABatchIsTheLookupsOneByOne) {
         alpha[30] = nan;
         re[31] = nan;
       }
+      std::vector<double> tangent;
+      for (const double a : alpha) tangent.push_back(std::tan(0.5 * fold_alpha_rad(a)));
       const std::size_t n = alpha.size();
       std::vector<double> cd(n), cl(n), cd_a(n), cl_a(n), cd_re(n), cl_re(n);
       const CoefficientTable::SlopeArrays slopes{cd_a.data(), cl_a.data(), cd_re.data(),
                                                  cl_re.data()};
-      table.lookup(int(n), alpha.data(), re.data(), cd.data(), cl.data(), &slopes);
+      table.lookup(int(n), tangent.data(), re.data(), cd.data(), cl.data(), &slopes);
       for (std::size_t i = 0; i < n; ++i) {
         const CoefficientTable::Slopes one = table.slopes(alpha[i], re[i]);
         EXPECT_EQ(cd[i], one.value.cd) << i;
@@ -303,10 +307,16 @@ TEST(Aero, TableLookupOfABatchIsTheLookupsOneByOne) {
         EXPECT_EQ(cl_re[i], one.per_reynolds.cl) << i;
       }
       std::vector<double> cd_only(n), cl_only(n);
-      table.lookup(int(n), alpha.data(), re.data(), cd_only.data(), cl_only.data());
+      table.lookup(int(n), tangent.data(), re.data(), cd_only.data(), cl_only.data());
       EXPECT_EQ(cd_only, cd);
       EXPECT_EQ(cl_only, cl);
     }
+    // a tangent beyond 1 is the 90 degree end
+    const double ends[2] = {-1.0, -1.5}, re[2] = {2e4, 2e4};
+    double cd[2], cl[2];
+    table.lookup(2, ends, re, cd, cl);
+    EXPECT_EQ(cd[1], cd[0]);
+    EXPECT_EQ(cl[1], cl[0]);
   }
 }
 

@@ -113,8 +113,8 @@ TEST(FlightTest, TorqueFreeSpinConservesAndObeysEuler) {
 // was launched, not only by the step: a launch wobble of a millionth of the spin (0.009
 // degrees a second, far below any hand's) moves it by 37 mm (measured 12 mm for a ten-millionth).
 // Its step's error is held to that: within the spread of the wobbled launches' peaks (measured
-// 23.8 mm at the default step, 4.7 mm at half of it). The other designs' peaks change by less
-// than 0.005 mm between the default step and an eighth of it.
+// 23.9 mm at the default step, 4.7 mm at half of it). The other designs' peaks change by less
+// than 0.01 mm between the default step and an eighth of it.
 TEST(FlightTest, ConvergesInTimeStep) {
   constexpr double kHeightTol_m = 0.005;  // converged peak height, m
   constexpr double kWobbleShare = 1e-6;   // the tumbling design's launch wobble, share of the spin

@@ -112,19 +112,24 @@ TEST(ForcesTest, RotatedWingGivesRotatedLoads) {
   EXPECT_LT((b.torque_N_m - R * a.torque_N_m).norm(), kTol * a.torque_N_m.norm());
 }
 
-TEST(ForcesTest, AngleOfAttackMatchesAtan2) {
-  constexpr double kAngleTol_rad = 1e-9;
+// tan(alpha / 2) = sin(alpha) / (1 + cos(alpha)): the element loop's form against tan of
+// atan2's angle, over speeds from 1e-4 to 1e4 m/s either way
+TEST(ForcesTest, HalfAngleTangentIsThatOfTheAngleOfAttack) {
+  constexpr double kRelTol = 1e-14;  // a few roundings of either form
   double worst = 0.0;
   for (int i = -400; i <= 400; ++i) {
     for (int k = 0; k <= 200; ++k) {
       const double vn = std::sinh(i / 40.0), vt = std::sinh(k / 20.0);
-      worst = std::max(worst, std::abs(angle_of_attack_rad(vn, vt) - std::atan2(-vn, vt)));
+      const double expected = std::tan(0.5 * std::atan2(-vn, vt));
+      worst = std::max(worst, std::abs(half_angle_tangent(vn, vt) - expected) /
+                                  std::max(std::abs(expected), 1e-300));
     }
   }
-  EXPECT_LT(worst, kAngleTol_rad);
-  EXPECT_EQ(angle_of_attack_rad(-2.0, 0.0), kPi / 2);
-  EXPECT_EQ(angle_of_attack_rad(2.0, 0.0), -kPi / 2);
-  EXPECT_EQ(angle_of_attack_rad(0.0, 3.0), 0.0);
+  EXPECT_LT(worst, kRelTol);
+  EXPECT_EQ(half_angle_tangent(-2.0, 0.0), 1.0);  // the air strikes the lower face head on
+  EXPECT_EQ(half_angle_tangent(2.0, 0.0), -1.0);
+  EXPECT_EQ(half_angle_tangent(0.0, 3.0), 0.0);
+  EXPECT_EQ(half_angle_tangent(0.0, 0.0), 0.0);  // still air
 }
 
 TEST(ForcesTest, AtRestThereIsNoForce) {

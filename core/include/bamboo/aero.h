@@ -89,10 +89,14 @@ AeroCoefficients evaluate(const AeroModel& model, double alpha_rad, double reyno
 double fold_alpha_rad(double alpha_rad);
 
 /// Precomputed grid over |alpha| in [0, pi/2] (c_d even, c_l odd give the other half exactly)
-/// and Re uniform over the clamp range, with bilinear lookup. The simulator's inner loop uses
-/// this: no allocation, no log, finite for any input (NaN counts as alpha 0 or Re_min). The
-/// grid is refined at construction until its estimated error is a quarter of
-/// kCoefficientTableTol; the test checks the bound against `evaluate`.
+/// and Re uniform over the clamp range, with bilinear lookup. Its angle nodes are uniform in
+/// tan(|alpha| / 2) over [0, 1] (cells of 1.15 degrees at alpha 0 shrinking to 0.57 at 90 for
+/// 100 intervals): that is the coordinate the simulator's flow gives with one division, from
+/// the element's normal and tangential speeds, tan(alpha / 2) = -v_n / (|v| + v_t), so its inner
+/// loop needs no arctangent (docs/model.md, "What a flight costs"). No allocation, finite for
+/// any input (NaN counts as alpha 0 or Re_min). The grid is refined at construction until its
+/// estimated error is a quarter of kCoefficientTableTol; the test checks the bound against
+/// `evaluate`.
 class CoefficientTable {
  public:
   explicit CoefficientTable(const AeroModel& model);
@@ -111,22 +115,25 @@ class CoefficientTable {
   struct SlopeArrays {
     double *cd_per_rad, *cl_per_rad, *cd_per_reynolds, *cl_per_reynolds;
   };
-  /// operator() (and slopes() when `slopes` is given) at n points at once, the same numbers,
-  /// without branches: the cells found for all points in a pass the compiler vectorises, then
-  /// each cell's (c_d, c_l) blended as one two-lane pair. The simulator's element batches.
-  void lookup(int n, const double* alpha_rad, const double* reynolds, double* cd, double* cl,
-              const SlopeArrays* slopes = nullptr) const;
+  /// operator() (and slopes() when `slopes` is given) at n points at once, each given by
+  /// tan(alpha / 2) in [-1, 1] (|alpha| <= pi/2; beyond, the 90 degree end) instead of alpha:
+  /// the same numbers, without branches. The cells found for all points in a pass the
+  /// compiler vectorises, then each cell's (c_d, c_l) blended as one two-lane pair. The
+  /// simulator's element batches.
+  void lookup(int n, const double* half_angle_tangent, const double* reynolds, double* cd,
+              double* cl, const SlopeArrays* slopes = nullptr) const;
   const AeroModel& model() const { return model_; }
-  int alpha_count() const { return alpha_count_; }           // nodes over [0, pi/2]
+  int alpha_count() const { return alpha_count_; }           // nodes over [0, pi/2], see above
   int reynolds_count() const { return reynolds_count_; }     // nodes over the clamp range
   double error_estimate() const { return error_estimate_; }  // of c_d and c_l, from the build
 
  private:
   void set_grid(int na, int nr, double error_estimate);  // lookup constants for na x nr intervals
-  // the grid cell (alpha, Re) falls in: its lower corner, the shares across it, sign(alpha)
+  // the grid cell (alpha, Re) falls in: its lower corner, the shares across it, sign(alpha),
+  // and the grid's angle nodes per radian there (d/d|alpha| of the grid coordinate)
   struct Cell {
     const AeroCoefficients* c00;
-    double fa, fr, sign;
+    double fa, fr, sign, nodes_per_rad;
     bool reynolds_inside;
   };
   Cell cell(double alpha_rad, double reynolds) const;
@@ -134,8 +141,7 @@ class CoefficientTable {
   AeroModel model_;
   int alpha_count_ = 0;
   int reynolds_count_ = 0;
-  double alpha_step_inv_ = 0.0;  // nodes per radian
-  double alpha_last_ = 0.0;      // alpha_count_ - 1
+  double alpha_last_ = 0.0;  // alpha_count_ - 1, also the nodes per unit of tan(alpha / 2)
   double reynolds_min_ = 0.0;
   double reynolds_step_inv_ = 0.0;  // nodes per unit Re
   double reynolds_last_ = 0.0;      // reynolds_count_ - 1
@@ -147,18 +153,22 @@ inline CoefficientTable::Cell CoefficientTable::cell(double alpha_rad, double re
   // half turns are rare (the simulator passes [-pi/2, pi/2]): the branch predicts well
   if (!(std::fabs(alpha_rad) <= 0.5 * kPi)) alpha_rad = fold_alpha_rad(alpha_rad);
   // grid coordinates, clamped without branches (maxsd/minsd); a NaN becomes 0
-  double ta = std::fabs(alpha_rad) * alpha_step_inv_;
+  const double t = std::tan(0.5 * std::fabs(alpha_rad));
+  const double half_tan = t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0;
+  const double ta = half_tan * alpha_last_;
   double tr = (reynolds - reynolds_min_) * reynolds_step_inv_;
   const bool reynolds_inside = tr > 0.0 && tr < reynolds_last_;
-  ta = ta > 0.0 ? ta : 0.0;
   tr = tr > 0.0 ? tr : 0.0;
-  ta = ta < alpha_last_ ? ta : alpha_last_;
   tr = tr < reynolds_last_ ? tr : reynolds_last_;
   // the cell below; the top node uses the last cell with weight 1
   const int ia = std::min(int(ta), alpha_count_ - 2);
   const int ir = std::min(int(tr), reynolds_count_ - 2);
-  return Cell{&grid_[std::size_t(ia) * reynolds_count_ + ir], ta - ia, tr - ir,
-              std::copysign(1.0, alpha_rad), reynolds_inside};
+  return Cell{&grid_[std::size_t(ia) * reynolds_count_ + ir],
+              ta - ia,
+              tr - ir,
+              std::copysign(1.0, alpha_rad),
+              alpha_last_ * (0.5 * (1.0 + half_tan * half_tan)),
+              reynolds_inside};
 }
 
 inline AeroCoefficients CoefficientTable::operator()(double alpha_rad, double reynolds) const {
@@ -180,7 +190,7 @@ inline CoefficientTable::Slopes CoefficientTable::slopes(double alpha_rad, doubl
   Slopes s;
   s.value = (*this)(alpha_rad, reynolds);
   // c_d is even in alpha and c_l odd: d|alpha|/d alpha = sign, and c_l carries the sign too
-  const double da = alpha_step_inv_;
+  const double da = k.nodes_per_rad;
   s.per_rad.cd =
       k.sign * da * ((1.0 - k.fr) * (c10[0].cd - c00[0].cd) + k.fr * (c10[1].cd - c00[1].cd));
   s.per_rad.cl = da * ((1.0 - k.fr) * (c10[0].cl - c00[0].cl) + k.fr * (c10[1].cl - c00[1].cl));

@@ -74,9 +74,10 @@ struct ElementState {
   double induced_m_s = 0.0;  // the wake's inflow at the element, along -Y
 };
 
-/// The signed angle of attack atan2(-v.n, |v_t|) in [-pi/2, pi/2], from the normal and the
-/// (non-negative) tangential speed; within 1e-9 rad of std::atan2 and several times faster.
-double angle_of_attack_rad(double normal_speed, double tangential_speed);
+/// tan(alpha / 2) of the signed angle of attack alpha = atan2(-v.n, |v_t|) in [-pi/2, pi/2],
+/// from the normal and the (non-negative) tangential speed, as the element loop finds it for
+/// the coefficient table: -v.n / (|v| + |v_t|), in [-1, 1].
+double half_angle_tangent(double normal_speed, double tangential_speed);
 
 /// Loads for centre-of-mass velocity v and angular velocity omega (both body frame) in air
 /// that moves only by the rotor's wake `inflow` (still air far away). When `states` is given

@@ -112,8 +112,9 @@ AeroCoefficients evaluate(const AeroModel& model, double alpha_rad, double reyno
 
 namespace {
 
-// Node positions of a grid with na x nr intervals; the last Re node is exactly reynolds_max.
-double alpha_node(int i, int na) { return kHalfPi * i / na; }
+// Node positions of a grid with na x nr intervals: alpha uniform in tan(alpha / 2) (bamboo/
+// aero.h, CoefficientTable); the last Re node is exactly reynolds_max.
+double alpha_node(int i, int na) { return i == na ? kHalfPi : 2.0 * std::atan(double(i) / na); }
 double reynolds_node(const AeroModel& model, int j, int nr) {
   return j == nr ? model.reynolds_max
                  : model.reynolds_min + (model.reynolds_max - model.reynolds_min) * j / nr;
@@ -225,7 +226,7 @@ CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
     return 2 *
            int(std::ceil(std::min(0.6 * n * std::sqrt(error / budget), double(kMaxTableNodes))));
   };
-  int na = 90;  // intervals: 1 degree
+  int na = 100;  // intervals: 1.15 degrees at alpha 0, 0.57 at 90
   int nr = 64;
   Errors error;
   for (int round = 0;; ++round) {
@@ -248,11 +249,11 @@ CoefficientTable::CoefficientTable(const AeroModel& model) : model_(model) {
   set_grid(na, nr, error.alpha + error.reynolds);
 }
 
-void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reynolds, double* cd,
-                              double* cl, const SlopeArrays* slopes) const {
+void CoefficientTable::lookup(int n, const double* half_angle_tangent, const double* reynolds,
+                              double* cd, double* cl, const SlopeArrays* slopes) const {
   constexpr int kChunk = 16;  // the scratch arrays below stay in L1
   // the grid's constants in locals: stores through the output pointers cannot change them
-  const double alpha_step_inv = alpha_step_inv_, alpha_last = alpha_last_;
+  const double alpha_last = alpha_last_;
   const double reynolds_min = reynolds_min_, reynolds_step_inv = reynolds_step_inv_;
   const double reynolds_last = reynolds_last_;
   const int alpha_top = alpha_count_ - 2, reynolds_top = reynolds_count_ - 2;
@@ -260,33 +261,26 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
   const AeroCoefficients* grid = grid_.data();
   for (int start = 0; start < n; start += kChunk) {
     const int m = std::min(kChunk, n - start);
-    const double* alpha = alpha_rad + start;
+    const double* tangent = half_angle_tangent + start;
     const double* re = reynolds + start;
-    // half turns are rare (the simulator passes [-pi/2, pi/2]): folded in a copy when present
-    double folded[kChunk];
-    bool outside = false;
-    for (int k = 0; k < m; ++k) outside |= !(std::fabs(alpha[k]) <= kHalfPi);
-    if (outside) {
-      for (int k = 0; k < m; ++k) folded[k] = fold_alpha_rad(alpha[k]);
-      alpha = folded;
-    }
     // the cells, as cell() finds them: grid coordinates clamped by selects, a NaN becomes 0
     int corner[kChunk];
-    double fa[kChunk], fr[kChunk], sign[kChunk], inside[kChunk];
+    double fa[kChunk], fr[kChunk], sign[kChunk], inside[kChunk], per_rad[kChunk];
     for (int k = 0; k < m; ++k) {
-      double ta = std::fabs(alpha[k]) * alpha_step_inv;
+      const double t = std::fabs(tangent[k]);
+      const double half_tan = t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0;
+      const double ta = half_tan * alpha_last;
       double tr = (re[k] - reynolds_min) * reynolds_step_inv;
       inside[k] = ((tr > 0.0) & (tr < reynolds_last)) ? 1.0 : 0.0;
-      ta = ta > 0.0 ? ta : 0.0;
       tr = tr > 0.0 ? tr : 0.0;
-      ta = ta < alpha_last ? ta : alpha_last;
       tr = tr < reynolds_last ? tr : reynolds_last;
       const int ia = std::min(int(ta), alpha_top);
       const int ir = std::min(int(tr), reynolds_top);
       corner[k] = ia * stride + ir;
       fa[k] = ta - ia;
       fr[k] = tr - ir;
-      sign[k] = std::copysign(1.0, alpha[k]);
+      sign[k] = std::copysign(1.0, tangent[k]);
+      per_rad[k] = alpha_last * (0.5 * (1.0 + half_tan * half_tan));
     }
     // each cell's four nodes, a node's (c_d, c_l) as one pair: both blended at once, lane by
     // lane in operator()'s and slopes()' order of operations
@@ -301,7 +295,7 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
       cd[start + k] = blend[0];
       cl[start + k] = sign[k] * blend[1];
       if (!slopes) continue;
-      const double da = alpha_step_inv;
+      const double da = per_rad[k];
       const double dr = inside[k] * reynolds_step_inv;
       const Pair along_alpha = (1.0 - r) * (n10 - n00) + r * (n11 - n01);
       const Pair along_reynolds = (1.0 - a) * (n01 - n00) + a * (n11 - n10);
@@ -316,7 +310,6 @@ void CoefficientTable::lookup(int n, const double* alpha_rad, const double* reyn
 void CoefficientTable::set_grid(int na, int nr, double error_estimate) {
   alpha_count_ = na + 1;
   reynolds_count_ = nr + 1;
-  alpha_step_inv_ = na / kHalfPi;
   alpha_last_ = na;
   reynolds_min_ = model_.reynolds_min;
   reynolds_step_inv_ = nr / (model_.reynolds_max - model_.reynolds_min);

@@ -14,8 +14,9 @@
 // sign of the flow along the element's tangent at its centroid. Torques are summed about the centre
 // of mass.
 //
-// The loop runs over batches of elements in passes: the flow and angle at each element (no
-// branches, so the compiler vectorises it), the coefficient lookups, the forces (vectorised
+// The loop runs over batches of elements in passes: the flow and tan(alpha / 2) at each element
+// (the table's angle coordinate; no branches, so the compiler vectorises it), the coefficient
+// lookups, the forces (vectorised
 // again), then the sums in element order, so the result does not depend on the vector width.
 #include "bamboo/forces.h"
 
@@ -33,33 +34,13 @@ constexpr double kHalfRho = 0.5 * kAirDensity_kg_m3;
 constexpr double kReynoldsPerSpeedChord = kAirDensity_kg_m3 / kAirViscosity_Pa_s;
 constexpr double kStill_m2_s2 = 1e-18;  // below this the element sees no air
 
-// atan(u) for |u| <= tan(pi/12) by its Taylor series: the first omitted term is below 3e-10
-inline double small_atan(double u) {
-  const double u2 = u * u;
-  return u *
-         (1.0 - u2 * (1.0 / 3 -
-                      u2 * (1.0 / 5 -
-                            u2 * (1.0 / 7 - u2 * (1.0 / 9 - u2 * (1.0 / 11 - u2 * (1.0 / 13)))))));
-}
-
-// atan2(-normal_speed, tangential_speed) with tangential_speed >= 0 (libm's is the costliest
-// call of the inner loop): reduce the ratio to t = p/q in [0, 1] by swapping, then to
-// |u| <= tan(pi/12) by atan(t) = pi/6 + atan((sqrt(3) p - q) / (p + sqrt(3) q)); selects
-// instead of branches, one division either way
-inline double angle_of_attack(double normal_speed, double tangential_speed) {
-  constexpr double kSqrt3 = 1.7320508075688772;
-  constexpr double kTan15 = 0.2679491924311227;
-  const double y = -normal_speed;
-  const double ay = std::abs(y);
-  const double x = tangential_speed;
-  const bool steep = ay > x;
-  const double p = steep ? x : ay, q = steep ? ay : x;
-  const bool reduce = p > kTan15 * q;
-  const double num = reduce ? kSqrt3 * p - q : p;
-  const double den = reduce ? p + kSqrt3 * q : q;
-  const double ratio = num / (den > 0.0 ? den : 1.0);  // a division every time: no branch
-  const double angle = (reduce ? kPi / 6 : 0.0) + small_atan(den > 0.0 ? ratio : 0.0);
-  return std::copysign(steep ? kPi / 2 - angle : angle, y);
+// tan(alpha / 2) for alpha = atan2(-normal_speed, tangential_speed), tangential_speed >= 0,
+// speed = |v|: sin(alpha) / (1 + cos(alpha)) = -v_n / (|v| + v_t), in [-1, 1]; the coordinate
+// of the coefficient table's angle nodes (bamboo/aero.h), with one division and no arctangent
+// (which took a quarter of a flight's time). Still air gives 0
+inline double half_angle_tan(double normal_speed, double speed, double tangential_speed) {
+  const double den = speed + tangential_speed;
+  return -normal_speed / (den > 0.0 ? den : 1.0);
 }
 
 // d force / dw of one element when the air through it moves down the stick faster by dw
@@ -106,7 +87,7 @@ struct Batch {
   double vx[kBatch], vy[kBatch], vz[kBatch];  // air velocity relative to the element
   double w[kBatch];                           // the wake's inflow there
   double speed2[kBatch], speed[kBatch], vn[kBatch], tangential[kBatch];
-  double alpha[kBatch], reynolds[kBatch];
+  double half_tan[kBatch], reynolds[kBatch];
   double fx[kBatch], fy[kBatch], fz[kBatch];
   double dfx[kBatch], dfy[kBatch], dfz[kBatch];  // only for the gradient response: d force / dw
 };
@@ -115,7 +96,7 @@ struct Batch {
 // Batch whose address had escaped could, to the compiler, alias the element arrays, which
 // stops it vectorising the passes that write to the batch
 struct Coefficients {
-  double alpha[kBatch], reynolds[kBatch], cd[kBatch], cl[kBatch];
+  double half_tan[kBatch], reynolds[kBatch], cd[kBatch], cl[kBatch];
   // only for the gradient response: the table's slopes
   double cd_per_rad[kBatch], cl_per_rad[kBatch], cd_per_reynolds[kBatch], cl_per_reynolds[kBatch];
 };
@@ -190,8 +171,9 @@ class GradientSums {
 
 }  // namespace
 
-double angle_of_attack_rad(double normal_speed, double tangential_speed) {
-  return angle_of_attack(normal_speed, tangential_speed);
+double half_angle_tangent(double normal_speed, double tangential_speed) {
+  const double speed = std::sqrt(normal_speed * normal_speed + tangential_speed * tangential_speed);
+  return half_angle_tan(normal_speed, speed, tangential_speed);
 }
 
 ElementSet make_element_set(const std::vector<WingElement>& elements,
@@ -284,7 +266,7 @@ void flow_pass(const Columns& e, const Motion& u, std::size_t s, int m, Batch& b
     b.speed[k] = speed;
     b.vn[k] = vn;
     b.tangential[k] = tangential;
-    b.alpha[k] = angle_of_attack(vn, tangential);
+    b.half_tan[k] = half_angle_tan(vn, speed, tangential);
     b.reynolds[k] = kReynoldsPerSpeedChord * speed * e.chord[s + k];
   }
 }
@@ -341,7 +323,7 @@ void record_states(const Batch& b, const Coefficients& c, std::size_t s, int m,
     e.center_of_pressure_m = Eigen::Vector3d(b.px[k], b.py[k], b.pz[k]);
     e.induced_m_s = b.w[k];
     if (b.speed2[k] < kStill_m2_s2) continue;
-    e.alpha_rad = b.alpha[k];
+    e.alpha_rad = std::atan2(-b.vn[k], b.tangential[k]);
     e.reynolds = b.reynolds[k];
     e.coefficients = AeroCoefficients{c.cd[k], c.cl[k]};
     e.force_N = Eigen::Vector3d(b.fx[k], b.fy[k], b.fz[k]);
@@ -384,9 +366,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, n - start));
     flow_pass(columns, motion, start, m, b);
     // the coefficients: one table lookup each (with the cell's slopes for the response)
-    std::copy(b.alpha, b.alpha + m, c.alpha);
+    std::copy(b.half_tan, b.half_tan + m, c.half_tan);
     std::copy(b.reynolds, b.reynolds + m, c.reynolds);
-    coefficients.lookup(m, c.alpha, c.reynolds, c.cd, c.cl, response ? &slopes : nullptr);
+    coefficients.lookup(m, c.half_tan, c.reynolds, c.cd, c.cl, response ? &slopes : nullptr);
     force_pass(columns, c, start, m, b);
     // the sums, in element order
     for (int k = 0; k < m; ++k) {
