@@ -293,7 +293,7 @@ void force_pass(const Columns& e, const Coefficients& c, std::size_t s, int m, B
 // d force / dw at each element of the batch, summed with w = g . disk_point / R for the
 // gradient's response (the disk point measured from the stick: the element plus `to_axis`)
 void response_pass(const Columns& e, const Coefficients& c, std::size_t s, int m, double ax,
-                   double az, double radius_m, Batch& b, GradientSums& gradient) {
+                   double az, double per_radius_m, Batch& b, GradientSums& gradient) {
   BAMBOO_VECTORIZE
   for (int k = 0; k < m; ++k) {
     const double speed = b.speed[k];
@@ -307,7 +307,7 @@ void response_pass(const Columns& e, const Coefficients& c, std::size_t s, int m
   }
   for (int k = 0; k < m; ++k) {
     const double dx = b.px[k] + ax, dz = b.pz[k] + az;  // the disk point
-    const double wx = dx / radius_m, wz = dz / radius_m;
+    const double wx = dx * per_radius_m, wz = dz * per_radius_m;
     const double fx = b.dfx[k], fy = b.dfy[k], fz = b.dfz[k];
     const double px = b.px[k], py = b.py[k], pz = b.pz[k];
     const double tx = py * fz - pz * fy, ty = pz * fx - px * fz, tz = px * fy - py * fx;
@@ -342,8 +342,9 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
   if (response) *response = GradientResponse{};
   const Columns columns(elements);
   // the gradient's Y part is left out: w varies over the disk plane only
-  const double gx = inflow.gradient_m_s.x() / inflow.radius_m;
-  const double gz = inflow.gradient_m_s.z() / inflow.radius_m;
+  const double per_radius = 1.0 / inflow.radius_m;  // one division, not one per element
+  const double gx = inflow.gradient_m_s.x() * per_radius;
+  const double gz = inflow.gradient_m_s.z() * per_radius;
   const double ax = elements.axis_to_com_m.x(), az = elements.axis_to_com_m.z();
   const Motion motion{omega_rad_s.x(),
                       omega_rad_s.y(),
@@ -378,7 +379,7 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       moment_x += fy * (px + ax);  // the thrust's first moment over the disk
       moment_z += fy * (pz + az);
     }
-    if (response) response_pass(columns, c, start, m, ax, az, inflow.radius_m, b, gradient);
+    if (response) response_pass(columns, c, start, m, ax, az, per_radius, b, gradient);
     if (states) record_states(b, c, start, m, *states);
   }
   loads.force_N = sums.force();

@@ -9,7 +9,7 @@
 // windmill-brake branch at V_c = -2 v_h).
 #include "bamboo/inflow.h"
 
-#include <Eigen/LU>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -67,6 +67,21 @@ double gradient_gain(const RotorDisk& disk, const InflowTarget& target) {
 
 namespace {
 
+// the speed across the stick (std::hypot guards against overflow at a cost no speed here needs)
+double edgewise_speed_m_s(const Eigen::Vector3d& velocity_m_s) {
+  return std::sqrt(velocity_m_s.x() * velocity_m_s.x() + velocity_m_s.z() * velocity_m_s.z());
+}
+
+// g solving (I - KJ) g = K m(0), where KJ and K m(0) act in the disk plane only (X and Z; the
+// Y row and column of KJ are zero): a 2 x 2 system by Cramer's rule, or no gradient rather than
+// NaN where it is singular
+Eigen::Vector3d gradient_solution(const Eigen::Matrix3d& kj, const Eigen::Vector3d& km) {
+  const double a = 1.0 - kj(0, 0), b = -kj(0, 2), c = -kj(2, 0), d = 1.0 - kj(2, 2);
+  const double det = a * d - b * c;
+  const Eigen::Vector3d g((d * km.x() - b * km.z()) / det, 0.0, (a * km.z() - c * km.x()) / det);
+  return g.allFinite() ? g : Eigen::Vector3d::Zero();
+}
+
 WakeLoads wake_loads_and_response(const ElementSet& elements, const RotorDisk& disk,
                                   const CoefficientTable& coefficients,
                                   const Eigen::Vector3d& velocity_m_s,
@@ -76,7 +91,7 @@ WakeLoads wake_loads_and_response(const ElementSet& elements, const RotorDisk& d
   out.inflow.uniform_m_s = uniform_m_s;
   out.inflow.radius_m = disk.radius_m > 0.0 ? disk.radius_m : 1.0;
   const double climb = velocity_m_s.y();
-  const double edgewise = std::hypot(velocity_m_s.x(), velocity_m_s.z());
+  const double edgewise = edgewise_speed_m_s(velocity_m_s);
   const AeroLoads flat = aerodynamic_loads(elements, coefficients, velocity_m_s, omega_rad_s,
                                            out.inflow, nullptr, response);
   out.loads = flat;
@@ -84,10 +99,8 @@ WakeLoads wake_loads_and_response(const ElementSet& elements, const RotorDisk& d
     // g = K (m(0) + J g): K from the thrust without the gradient (the change is second order)
     const InflowTarget flat_target = inflow_target(disk, flat.force_N.y(), climb, edgewise);
     const double k = gradient_gain(disk, flat_target);
-    const Eigen::Matrix3d system =
-        Eigen::Matrix3d::Identity() - k * response->thrust_moment_per_gradient;
-    Eigen::Vector3d g = system.partialPivLu().solve(k * flat.thrust_moment_N_m);
-    if (!g.allFinite()) g.setZero();  // a singular system: no gradient rather than NaN
+    Eigen::Vector3d g =
+        gradient_solution(k * response->thrust_moment_per_gradient, k * flat.thrust_moment_N_m);
     out.inflow.gradient_m_s = g;
     out.loads.force_N += response->force_per_gradient * g;
     out.loads.torque_N_m += response->torque_per_gradient * g;
@@ -145,7 +158,7 @@ FlightWake flight_wake(const ElementSet& elements, const RotorDisk& disk,
   // >= 1 for a rotor whose thrust falls as its inflow grows; kept >= 1 (a plain fixed-point
   // step) for one whose thrust grows with it, where Newton's step could overshoot
   const double climb = velocity_m_s.y();
-  const double edgewise = std::hypot(velocity_m_s.x(), velocity_m_s.z());
+  const double edgewise = edgewise_speed_m_s(velocity_m_s);
   const double thrust = at_state.loads.force_N.y();
   const double thrust_step_N = 1e-4 * std::abs(thrust) + 1e-9;
   const double dss_per_thrust =
