@@ -15,15 +15,16 @@
 #include <cmath>
 #include <cstring>
 
+#include "numerics/pair.h"
+
 namespace bamboo {
 namespace {
 
 constexpr double kHalfPi = 0.5 * kPi;
 
-// a node's (c_d, c_l) in one two-lane vector (a vector extension of g++ and clang: SSE2
-// natively, wasm SIMD under Emscripten); arithmetic is lane by lane, as for two doubles
-typedef double Pair __attribute__((vector_size(16)));
+// a node's (c_d, c_l) as one pair
 inline Pair pair(const AeroCoefficients& c) {
+  static_assert(sizeof(AeroCoefficients) == sizeof(Pair), "c_d and c_l side by side");
   Pair p;
   std::memcpy(&p, &c, sizeof p);
   return p;

@@ -16,14 +16,15 @@
 //
 // The loop runs over batches of elements in passes: the flow and tan(alpha / 2) at each element
 // (the table's angle coordinate; no branches, so the compiler vectorises it), the coefficient
-// lookups, the forces (vectorised
-// again), then the sums in element order, so the result does not depend on the vector width.
+// lookups, the forces (vectorised again), then the sums, two elements at a time in a fixed
+// order (see Sums), so the result does not depend on the vector width.
 #include "bamboo/forces.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
+#include "numerics/pair.h"
 #include "numerics/vectorize.h"
 
 namespace bamboo {
@@ -101,25 +102,37 @@ struct Coefficients {
   double cd_per_rad[kBatch], cl_per_rad[kBatch], cd_per_reynolds[kBatch], cl_per_reynolds[kBatch];
 };
 
-// a running sum of forces f at points p and of their torques p x f, in element order, in plain
-// doubles: with Eigen vectors here g++ stored single lanes and reloaded them as pairs, a
-// store-forwarding stall that was the loop's costliest instruction
+// The sums below run over the batch's elements two at a time, as pairs: lane 0 adds up the
+// even elements, lane 1 the odd ones, and the lanes are added at the end. That order is the
+// source's, so both builds give the same sums whatever their vector widths; in pairs the
+// additions cost half (they were a tenth of a flight).
+
+// a running sum of forces f at points p, of their torques p x f and of the thrust's first
+// moment over the disk (the points measured from the stick, d)
 class Sums {
  public:
-  void add(double px, double py, double pz, double fx, double fy, double fz) {
+  void add(Pair px, Pair py, Pair pz, Pair fx, Pair fy, Pair fz, Pair dx, Pair dz) {
     f_[0] += fx;
     f_[1] += fy;
     f_[2] += fz;
     t_[0] += py * fz - pz * fy;
     t_[1] += pz * fx - px * fz;
     t_[2] += px * fy - py * fx;
+    moment_[0] += fy * dx;
+    moment_[1] += fy * dz;
   }
-  Eigen::Vector3d force() const { return Eigen::Vector3d(f_[0], f_[1], f_[2]); }
-  Eigen::Vector3d torque() const { return Eigen::Vector3d(t_[0], t_[1], t_[2]); }
+  Eigen::Vector3d force() const {
+    return Eigen::Vector3d(lane_sum(f_[0]), lane_sum(f_[1]), lane_sum(f_[2]));
+  }
+  Eigen::Vector3d torque() const {
+    return Eigen::Vector3d(lane_sum(t_[0]), lane_sum(t_[1]), lane_sum(t_[2]));
+  }
+  Eigen::Vector3d thrust_moment() const {
+    return Eigen::Vector3d(lane_sum(moment_[0]), 0.0, lane_sum(moment_[1]));
+  }
 
  private:
-  double f_[3] = {0.0, 0.0, 0.0};
-  double t_[3] = {0.0, 0.0, 0.0};
+  Pair f_[3] = {}, t_[3] = {}, moment_[2] = {};
 };
 
 // the same for the wake's response: d force / dw and d torque / dw, unweighted for the uniform
@@ -127,9 +140,9 @@ class Sums {
 // moment / dv0 and / dg
 class GradientSums {
  public:
-  void add(double wx, double wz, double fx, double fy, double fz, double tx, double ty, double tz,
-           double dx, double dz) {
-    const double f[3] = {fx, fy, fz}, t[3] = {tx, ty, tz};
+  void add(Pair wx, Pair wz, Pair fx, Pair fy, Pair fz, Pair tx, Pair ty, Pair tz, Pair dx,
+           Pair dz) {
+    const Pair f[3] = {fx, fy, fz}, t[3] = {tx, ty, tz};
     for (int i = 0; i < 3; ++i) {
       force_[i] += f[i];
       torque_[i] += t[i];
@@ -146,28 +159,37 @@ class GradientSums {
     moment_[3] += fy * dz * wz;
   }
   void write(GradientResponse* r) const {
-    r->force_per_uniform = Eigen::Vector3d(force_[0], force_[1], force_[2]);
-    r->torque_per_uniform = Eigen::Vector3d(torque_[0], torque_[1], torque_[2]);
-    r->thrust_moment_per_uniform = Eigen::Vector3d(uniform_moment_[0], 0.0, uniform_moment_[1]);
-    for (int i = 0; i < 3; ++i) {
-      r->force_per_gradient(i, 0) = force_x_[i];
-      r->force_per_gradient(i, 2) = force_z_[i];
-      r->torque_per_gradient(i, 0) = torque_x_[i];
-      r->torque_per_gradient(i, 2) = torque_z_[i];
-    }
-    r->thrust_moment_per_gradient(0, 0) = moment_[0];
-    r->thrust_moment_per_gradient(0, 2) = moment_[1];
-    r->thrust_moment_per_gradient(2, 0) = moment_[2];
-    r->thrust_moment_per_gradient(2, 2) = moment_[3];
+    const auto vector = [](const Pair* v) {
+      return Eigen::Vector3d(lane_sum(v[0]), lane_sum(v[1]), lane_sum(v[2]));
+    };
+    r->force_per_uniform = vector(force_);
+    r->torque_per_uniform = vector(torque_);
+    r->thrust_moment_per_uniform =
+        Eigen::Vector3d(lane_sum(uniform_moment_[0]), 0.0, lane_sum(uniform_moment_[1]));
+    r->force_per_gradient.col(0) = vector(force_x_);
+    r->force_per_gradient.col(2) = vector(force_z_);
+    r->torque_per_gradient.col(0) = vector(torque_x_);
+    r->torque_per_gradient.col(2) = vector(torque_z_);
+    r->thrust_moment_per_gradient(0, 0) = lane_sum(moment_[0]);
+    r->thrust_moment_per_gradient(0, 2) = lane_sum(moment_[1]);
+    r->thrust_moment_per_gradient(2, 0) = lane_sum(moment_[2]);
+    r->thrust_moment_per_gradient(2, 2) = lane_sum(moment_[3]);
   }
 
  private:
-  double force_[3] = {0.0, 0.0, 0.0}, torque_[3] = {0.0, 0.0, 0.0};
-  double uniform_moment_[2] = {0.0, 0.0};  // along X and Z
-  double force_x_[3] = {0.0, 0.0, 0.0}, force_z_[3] = {0.0, 0.0, 0.0};
-  double torque_x_[3] = {0.0, 0.0, 0.0}, torque_z_[3] = {0.0, 0.0, 0.0};
-  double moment_[4] = {0.0, 0.0, 0.0, 0.0};  // (0, 0), (0, 2), (2, 0), (2, 2)
+  Pair force_[3] = {}, torque_[3] = {};
+  Pair uniform_moment_[2] = {};  // along X and Z
+  Pair force_x_[3] = {}, force_z_[3] = {}, torque_x_[3] = {}, torque_z_[3] = {};
+  Pair moment_[4] = {};  // (0, 0), (0, 2), (2, 0), (2, 2)
 };
+
+// a batch of odd length gets a zero element after its last, so the pairs come out even: no
+// force at the centre of mass adds nothing to any sum
+void pad_to_pairs(int m, double* px, double* py, double* pz, double* fx, double* fy, double* fz) {
+  if (m % 2 == 0) return;
+  px[m] = py[m] = pz[m] = 0.0;
+  fx[m] = fy[m] = fz[m] = 0.0;
+}
 
 }  // namespace
 
@@ -305,12 +327,13 @@ void response_pass(const Columns& e, const Coefficients& c, std::size_t s, int m
                      AeroCoefficients{c.cd_per_reynolds[k], c.cl_per_reynolds[k]},
                      kHalfRho * e.area[s + k], e.chord[s + k], &b.dfx[k], &b.dfy[k], &b.dfz[k]);
   }
-  for (int k = 0; k < m; ++k) {
-    const double dx = b.px[k] + ax, dz = b.pz[k] + az;  // the disk point
-    const double wx = dx * per_radius_m, wz = dz * per_radius_m;
-    const double fx = b.dfx[k], fy = b.dfy[k], fz = b.dfz[k];
-    const double px = b.px[k], py = b.py[k], pz = b.pz[k];
-    const double tx = py * fz - pz * fy, ty = pz * fx - px * fz, tz = px * fy - py * fx;
+  pad_to_pairs(m, b.px, b.py, b.pz, b.dfx, b.dfy, b.dfz);
+  for (int k = 0; k < m; k += 2) {
+    const Pair px = load_pair(b.px + k), py = load_pair(b.py + k), pz = load_pair(b.pz + k);
+    const Pair fx = load_pair(b.dfx + k), fy = load_pair(b.dfy + k), fz = load_pair(b.dfz + k);
+    const Pair dx = px + ax, dz = pz + az;  // the disk point
+    const Pair wx = dx * per_radius_m, wz = dz * per_radius_m;
+    const Pair tx = py * fz - pz * fy, ty = pz * fx - px * fz, tz = px * fy - py * fx;
     gradient.add(wx, wz, fx, fy, fz, tx, ty, tz, dx, dz);
   }
 }
@@ -357,7 +380,6 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
                       inflow.uniform_m_s + (gx * ax + gz * az)};
 
   Sums sums;
-  double moment_x = 0.0, moment_z = 0.0;
   GradientSums gradient;
   Batch b;
   Coefficients c;
@@ -371,20 +393,18 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
     std::copy(b.reynolds, b.reynolds + m, c.reynolds);
     coefficients.lookup(m, c.half_tan, c.reynolds, c.cd, c.cl, response ? &slopes : nullptr);
     force_pass(columns, c, start, m, b);
-    // the sums, in element order
-    for (int k = 0; k < m; ++k) {
-      const double px = b.px[k], py = b.py[k], pz = b.pz[k];
-      const double fx = b.fx[k], fy = b.fy[k], fz = b.fz[k];
-      sums.add(px, py, pz, fx, fy, fz);
-      moment_x += fy * (px + ax);  // the thrust's first moment over the disk
-      moment_z += fy * (pz + az);
+    pad_to_pairs(m, b.px, b.py, b.pz, b.fx, b.fy, b.fz);
+    for (int k = 0; k < m; k += 2) {
+      const Pair px = load_pair(b.px + k), py = load_pair(b.py + k), pz = load_pair(b.pz + k);
+      sums.add(px, py, pz, load_pair(b.fx + k), load_pair(b.fy + k), load_pair(b.fz + k), px + ax,
+               pz + az);
     }
     if (response) response_pass(columns, c, start, m, ax, az, per_radius, b, gradient);
     if (states) record_states(b, c, start, m, *states);
   }
   loads.force_N = sums.force();
   loads.torque_N_m = sums.torque();
-  loads.thrust_moment_N_m = Eigen::Vector3d(moment_x, 0.0, moment_z);
+  loads.thrust_moment_N_m = sums.thrust_moment();
   if (response) gradient.write(response);
   return loads;
 }
