@@ -30,7 +30,7 @@
 namespace bamboo {
 namespace {
 
-constexpr int kBatch = 16;  // elements per pass: the batch's arrays stay in L1
+constexpr int kBatch = 64;  // elements per pass: six wings of 10 in one, and its arrays in L1
 constexpr double kHalfRho = 0.5 * kAirDensity_kg_m3;
 constexpr double kReynoldsPerSpeedChord = kAirDensity_kg_m3 / kAirViscosity_Pa_s;
 constexpr double kStill_m2_s2 = 1e-18;  // below this the element sees no air
