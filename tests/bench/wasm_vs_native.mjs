@@ -3,8 +3,11 @@
 // Both sides run pinned to one core (taskset -c 0: the machine's cores differ in speed) and
 // alternate round by round; each round warms up, then takes the median of its repeats.
 //   native: build/native/tests/bench/flight_bench (its 4-second table; the rest is skipped)
-//   wasm:   bamboo.simulate() from web/lib/bamboo.mjs, the call the app makes on every edit
-//           (it also parses the design and builds the flight model, ~0.1% of the flight)
+//   wasm:   bamboo.simulate() from web/lib/bamboo.mjs, the call the app makes on every edit.
+//           It does more than the native side: it also parses the design and builds the
+//           flight model (0.22 ms in wasm, 0.06 natively) and returns the samples as typed
+//           arrays (about 0.36 ms for a 4 s flight), some 13 % of the call in December 2026;
+//           the flight alone ran at 1.23x native then (docs/model.md, "What a flight costs")
 // Usage: node tests/bench/wasm_vs_native.mjs [--rounds 3] [--wasm DIR]... Prints a table;
 // never fails on a timing. Needs scripts/build-native.sh and scripts/build-wasm.sh to have
 // run. Each --wasm DIR (a folder holding bamboo_wasm.mjs and .wasm, e.g. another build's
