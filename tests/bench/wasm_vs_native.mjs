@@ -6,8 +6,9 @@
 //   wasm:   bamboo.simulate() from web/lib/bamboo.mjs, the call the app makes on every edit.
 //           It does more than the native side: it also parses the design and builds the
 //           flight model (0.22 ms in wasm, 0.06 natively) and returns the samples as typed
-//           arrays (about 0.36 ms for a 4 s flight), some 13 % of the call in December 2026;
-//           the flight alone ran at 1.23x native then (docs/model.md, "What a flight costs")
+//           arrays (the call takes 0.4 ms longer with 401 samples than with 2), some 13 % of
+//           the call in December 2026; the flight alone ran at 1.23x native then
+//           (docs/model.md, "What a flight costs")
 // Usage: node tests/bench/wasm_vs_native.mjs [--rounds 3] [--wasm DIR]... Prints a table;
 // never fails on a timing. Needs scripts/build-native.sh and scripts/build-wasm.sh to have
 // run. Each --wasm DIR (a folder holding bamboo_wasm.mjs and .wasm, e.g. another build's
