@@ -6,9 +6,8 @@
 //   wasm:   bamboo.simulate() from web/lib/bamboo.mjs, the call the app makes on every edit.
 //           It does more than the native side: it also parses the design and builds the
 //           flight model (0.22 ms in wasm, 0.06 natively) and returns the samples as typed
-//           arrays (the call takes 0.4 ms longer with 401 samples than with 2), some 13 % of
-//           the call in December 2026; the flight alone ran at 1.23x native then
-//           (docs/model.md, "What a flight costs")
+//           arrays; the flight alone ran at 1.23x native in December 2026 (docs/model.md,
+//           "What a flight costs")
 // Usage: node tests/bench/wasm_vs_native.mjs [--rounds 3] [--wasm DIR]... Prints a table;
 // never fails on a timing. Needs scripts/build-native.sh and scripts/build-wasm.sh to have
 // run. Each --wasm DIR (a folder holding bamboo_wasm.mjs and .wasm, e.g. another build's
@@ -23,7 +22,10 @@ const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 export const DESIGN = 'four-blade';
 const NATIVE_BENCH = process.env.BAMBOO_FLIGHT_BENCH ?? `${ROOT}build/native/tests/bench/flight_bench`;
 const WASM_DIR = `${ROOT}web/wasm`;
-const WARMUP = 5;
+// V8 compiles a hot wasm function with its optimising tier in the background; until then it
+// runs the baseline code (the 31 flights after 5 warm-ups measured 20-30 % slower than later
+// ones), so the warm-up runs long enough for every hot function to be replaced
+const WARMUP = 60;
 const REPEATS = 31;
 // the same flight as flight_bench's four_seconds(): a full 4 s whatever happens, with the
 // core's default step control
