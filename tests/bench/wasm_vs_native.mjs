@@ -23,7 +23,7 @@ export const DESIGN = 'four-blade';
 const NATIVE_BENCH = process.env.BAMBOO_FLIGHT_BENCH ?? `${ROOT}build/native/tests/bench/flight_bench`;
 const WASM_DIR = `${ROOT}web/wasm`;
 // V8 compiles a hot wasm function with its optimising tier in the background; until then it
-// runs the baseline code (the 31 flights after 5 warm-ups measured 20-30 % slower than later
+// runs the baseline code (the 31 flights after 5 warm-ups measured 20-40 % slower than later
 // ones), so the warm-up runs long enough for every hot function to be replaced
 const WARMUP = 60;
 const REPEATS = 31;
