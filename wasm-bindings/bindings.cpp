@@ -12,6 +12,7 @@
 #include <malloc.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <new>
 #include <string>
@@ -66,19 +67,23 @@ val mass_properties_value(const bamboo::MassProperties& props) {
 /// Launch and integration settings as the friendly module passes them (all fields present;
 /// NaN launch fields mean the design's own launch, or the paper's; the names and units are
 /// those of `bamboo simulate`). The ranges are checked by the core's validate.
+/// Its own initial values are the core's (never restated here); they matter only to C++ code
+/// that builds one.
+constexpr bamboo::SimulationSettings kCoreSettings{};
+constexpr double kOwnLaunch = std::numeric_limits<double>::quiet_NaN();
 struct SimulateOptions {
-  double duration_s = bamboo::SimulationSettings{}.duration_s;
-  double dt_s = bamboo::SimulationSettings{}.dt_s;
-  double tolerance = bamboo::SimulationSettings{}.tolerance;
-  double sample_interval_s = bamboo::SimulationSettings{}.sample_interval_s;
-  double omega_rad_s = 160.0;
-  double tilt_deg = 5.0;
-  double height_m = 1.5;
-  bool aerodynamics = true;
-  bool gravity = true;
-  bool inflow = true;
-  bool stop_at_ground = true;
-  double valid_spin_fraction = 0.1;
+  double duration_s = kCoreSettings.duration_s;
+  double dt_s = kCoreSettings.dt_s;
+  double tolerance = kCoreSettings.tolerance;
+  double sample_interval_s = kCoreSettings.sample_interval_s;
+  double omega_rad_s = kOwnLaunch;
+  double tilt_deg = kOwnLaunch;
+  double height_m = kOwnLaunch;
+  bool aerodynamics = kCoreSettings.aerodynamics;
+  bool gravity = kCoreSettings.gravity;
+  bool inflow = kCoreSettings.inflow;
+  bool stop_at_ground = kCoreSettings.stop_at_ground;
+  double valid_spin_fraction = kCoreSettings.valid_spin_fraction;
   int elements_per_wing = bamboo::kDefaultElementsPerWing;
 };
 

@@ -10,8 +10,9 @@
 //  - a flight is hundreds of RK4 steps whose round-off differences can grow along the flight
 //    (tumbling designs amplify them). Sample by sample it is compared on steps that are all
 //    accepted at their full length (2.5 ms at a tolerance of 1e-2: no example retries a step,
-//    where at 5 ms the tumbling one retries one), so both builds take the same steps: seen 5e-15 m on heights for stable designs
-//    and 5e-12 m, 4e-10 of the spin and 4e-8 degrees of tilt for intermediate-axis. The
+//    where at 5 ms the tumbling one retries one), so both builds take the same steps: seen
+//    5e-15 m on heights for stable designs and 5e-12 m, 4e-10 of the spin and 4e-8 degrees of
+//    tilt for intermediate-axis. The
 //    bounds, 1e-6 m on heights and positions, 1e-6 of the launch spin, 1e-6 degrees of tilt
 //    and 1e-9 s on times, keep 25x margin on the worst case and are still far below anything
 //    visible. A larger gap means the two builds run different code or settings (a stale

@@ -137,6 +137,13 @@ class CoefficientTable {
     bool reynolds_inside;
   };
   Cell cell(double alpha_rad, double reynolds) const;
+  // |tan(alpha / 2)| clamped to the grid's [0, 1] (a NaN becomes 0), and the grid's angle nodes
+  // per radian at it: d(alpha_last * t) / d alpha = alpha_last (1 + t^2) / 2; shared by cell()
+  // and the batch lookup so both find the same cells
+  static double clamped_half_tan(double t) { return t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0; }
+  static double nodes_per_rad(double half_tan, double alpha_last) {
+    return alpha_last * (0.5 * (1.0 + half_tan * half_tan));
+  }
 
   AeroModel model_;
   int alpha_count_ = 0;
@@ -153,8 +160,7 @@ inline CoefficientTable::Cell CoefficientTable::cell(double alpha_rad, double re
   // half turns are rare (the simulator passes [-pi/2, pi/2]): the branch predicts well
   if (!(std::fabs(alpha_rad) <= 0.5 * kPi)) alpha_rad = fold_alpha_rad(alpha_rad);
   // grid coordinates, clamped without branches (maxsd/minsd); a NaN becomes 0
-  const double t = std::tan(0.5 * std::fabs(alpha_rad));
-  const double half_tan = t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0;
+  const double half_tan = clamped_half_tan(std::tan(0.5 * std::fabs(alpha_rad)));
   const double ta = half_tan * alpha_last_;
   double tr = (reynolds - reynolds_min_) * reynolds_step_inv_;
   const bool reynolds_inside = tr > 0.0 && tr < reynolds_last_;
@@ -167,7 +173,7 @@ inline CoefficientTable::Cell CoefficientTable::cell(double alpha_rad, double re
               ta - ia,
               tr - ir,
               std::copysign(1.0, alpha_rad),
-              alpha_last_ * (0.5 * (1.0 + half_tan * half_tan)),
+              nodes_per_rad(half_tan, alpha_last_),
               reynolds_inside};
 }
 

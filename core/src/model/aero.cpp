@@ -268,8 +268,7 @@ void CoefficientTable::lookup(int n, const double* half_angle_tangent, const dou
     int corner[kChunk];
     double fa[kChunk], fr[kChunk], sign[kChunk], inside[kChunk], per_rad[kChunk];
     for (int k = 0; k < m; ++k) {
-      const double t = std::fabs(tangent[k]);
-      const double half_tan = t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0;
+      const double half_tan = clamped_half_tan(std::fabs(tangent[k]));
       const double ta = half_tan * alpha_last;
       double tr = (re[k] - reynolds_min) * reynolds_step_inv;
       inside[k] = ((tr > 0.0) & (tr < reynolds_last)) ? 1.0 : 0.0;
@@ -281,7 +280,7 @@ void CoefficientTable::lookup(int n, const double* half_angle_tangent, const dou
       fa[k] = ta - ia;
       fr[k] = tr - ir;
       sign[k] = std::copysign(1.0, tangent[k]);
-      per_rad[k] = alpha_last * (0.5 * (1.0 + half_tan * half_tan));
+      per_rad[k] = nodes_per_rad(half_tan, alpha_last);
     }
     // each cell's four nodes, a node's (c_d, c_l) as one pair: both blended at once, lane by
     // lane in operator()'s and slopes()' order of operations
