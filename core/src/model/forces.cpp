@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "numerics/pair.h"
 #include "numerics/vectorize.h"
@@ -88,7 +89,6 @@ struct Batch {
   double vx[kBatch], vy[kBatch], vz[kBatch];  // air velocity relative to the element
   double w[kBatch];                           // the wake's inflow there
   double speed2[kBatch], speed[kBatch], vn[kBatch], tangential[kBatch];
-  double half_tan[kBatch], reynolds[kBatch];
   double fx[kBatch], fy[kBatch], fz[kBatch];
   double dfx[kBatch], dfy[kBatch], dfz[kBatch];  // only for the gradient response: d force / dw
 };
@@ -158,22 +158,20 @@ class GradientSums {
     moment_[2] += fy * dz * wx;
     moment_[3] += fy * dz * wz;
   }
+  // every entry of *r; g has no Y part, so the Y columns (and the thrust moment's Y row) are 0
   void write(GradientResponse* r) const {
     const auto vector = [](const Pair* v) {
       return Eigen::Vector3d(lane_sum(v[0]), lane_sum(v[1]), lane_sum(v[2]));
     };
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
     r->force_per_uniform = vector(force_);
     r->torque_per_uniform = vector(torque_);
     r->thrust_moment_per_uniform =
         Eigen::Vector3d(lane_sum(uniform_moment_[0]), 0.0, lane_sum(uniform_moment_[1]));
-    r->force_per_gradient.col(0) = vector(force_x_);
-    r->force_per_gradient.col(2) = vector(force_z_);
-    r->torque_per_gradient.col(0) = vector(torque_x_);
-    r->torque_per_gradient.col(2) = vector(torque_z_);
-    r->thrust_moment_per_gradient(0, 0) = lane_sum(moment_[0]);
-    r->thrust_moment_per_gradient(0, 2) = lane_sum(moment_[1]);
-    r->thrust_moment_per_gradient(2, 0) = lane_sum(moment_[2]);
-    r->thrust_moment_per_gradient(2, 2) = lane_sum(moment_[3]);
+    r->force_per_gradient << vector(force_x_), zero, vector(force_z_);
+    r->torque_per_gradient << vector(torque_x_), zero, vector(torque_z_);
+    r->thrust_moment_per_gradient << lane_sum(moment_[0]), 0.0, lane_sum(moment_[1]), 0.0, 0.0, 0.0,
+        lane_sum(moment_[2]), 0.0, lane_sum(moment_[3]);
   }
 
  private:
@@ -256,9 +254,12 @@ struct Motion {
 };
 
 // the flow at each element of the batch starting at s: the quarter chord behind whichever
-// edge leads (judged at the centroid), eq. 2 with the wake, the angle of attack and the
-// Reynolds number
-void flow_pass(const Columns& e, const Motion& u, std::size_t s, int m, Batch& b) {
+// edge leads (judged at the centroid), eq. 2 with the wake, and the table's inputs (tan(alpha /
+// 2) and the Reynolds number) written straight into c; __restrict tells g++ that b and c do not
+// overlap, without which it leaves the loop scalar (a copy between them cost 5 % of the loads
+// in wasm, where memcpy is a loop)
+void flow_pass(const Columns& e, const Motion& u, std::size_t s, int m, Batch& __restrict b,
+               Coefficients& __restrict c) {
   BAMBOO_VECTORIZE
   for (int k = 0; k < m; ++k) {
     const bool forward = (u.ox * e.kx[s + k] + u.oy * e.ky[s + k] + u.oz * e.kz[s + k]) +
@@ -288,8 +289,8 @@ void flow_pass(const Columns& e, const Motion& u, std::size_t s, int m, Batch& b
     b.speed[k] = speed;
     b.vn[k] = vn;
     b.tangential[k] = tangential;
-    b.half_tan[k] = half_angle_tan(vn, speed, tangential);
-    b.reynolds[k] = kReynoldsPerSpeedChord * speed * e.chord[s + k];
+    c.half_tan[k] = half_angle_tan(vn, speed, tangential);
+    c.reynolds[k] = kReynoldsPerSpeedChord * speed * e.chord[s + k];
   }
 }
 
@@ -347,7 +348,7 @@ void record_states(const Batch& b, const Coefficients& c, std::size_t s, int m,
     e.induced_m_s = b.w[k];
     if (b.speed2[k] < kStill_m2_s2) continue;
     e.alpha_rad = std::atan2(-b.vn[k], b.tangential[k]);
-    e.reynolds = b.reynolds[k];
+    e.reynolds = c.reynolds[k];
     e.coefficients = AeroCoefficients{c.cd[k], c.cl[k]};
     e.force_N = Eigen::Vector3d(b.fx[k], b.fy[k], b.fz[k]);
   }
@@ -359,10 +360,8 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
                             const Eigen::Vector3d& velocity_m_s, const Eigen::Vector3d& omega_rad_s,
                             const BodyInflow& inflow, std::vector<ElementState>* states,
                             GradientResponse* response) {
-  AeroLoads loads;
   const std::size_t n = elements.area_m2.size();
   if (states) states->assign(n, ElementState{});
-  if (response) *response = GradientResponse{};
   const Columns columns(elements);
   // the gradient's Y part is left out: w varies over the disk plane only
   const double per_radius = 1.0 / inflow.radius_m;  // one division, not one per element
@@ -380,17 +379,16 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
                       inflow.uniform_m_s + (gx * ax + gz * az)};
 
   Sums sums;
-  GradientSums gradient;
+  std::optional<GradientSums> gradient;  // zeroed only when asked for: a memset in wasm
+  if (response) gradient.emplace();
   Batch b;
   Coefficients c;
   const CoefficientTable::SlopeArrays slopes{c.cd_per_rad, c.cl_per_rad, c.cd_per_reynolds,
                                              c.cl_per_reynolds};
   for (std::size_t start = 0; start < n; start += kBatch) {
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, n - start));
-    flow_pass(columns, motion, start, m, b);
+    flow_pass(columns, motion, start, m, b, c);
     // the coefficients: one table lookup each (with the cell's slopes for the response)
-    std::copy(b.half_tan, b.half_tan + m, c.half_tan);
-    std::copy(b.reynolds, b.reynolds + m, c.reynolds);
     coefficients.lookup(m, c.half_tan, c.reynolds, c.cd, c.cl, response ? &slopes : nullptr);
     force_pass(columns, c, start, m, b);
     pad_to_pairs(m, b.px, b.py, b.pz, b.fx, b.fy, b.fz);
@@ -399,14 +397,11 @@ AeroLoads aerodynamic_loads(const ElementSet& elements, const CoefficientTable& 
       sums.add(px, py, pz, load_pair(b.fx + k), load_pair(b.fy + k), load_pair(b.fz + k), px + ax,
                pz + az);
     }
-    if (response) response_pass(columns, c, start, m, ax, az, per_radius, b, gradient);
+    if (response) response_pass(columns, c, start, m, ax, az, per_radius, b, *gradient);
     if (states) record_states(b, c, start, m, *states);
   }
-  loads.force_N = sums.force();
-  loads.torque_N_m = sums.torque();
-  loads.thrust_moment_N_m = sums.thrust_moment();
-  if (response) gradient.write(response);
-  return loads;
+  if (response) gradient->write(response);
+  return AeroLoads{sums.force(), sums.torque(), sums.thrust_moment()};
 }
 
 }  // namespace bamboo
