@@ -44,7 +44,10 @@ file(GLOB BAMBOO_WASM_COLD_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/core/src/model/validate.cpp ${PROJECT_SOURCE_DIR}/core/src/fit/report.cpp)
 set_source_files_properties(${BAMBOO_WASM_COLD_SOURCES} TARGET_DIRECTORY bamboo_core
   PROPERTIES COMPILE_OPTIONS -Oz)
-set_source_files_properties(${BAMBOO_WASM_SOURCES} PROPERTIES COMPILE_OPTIONS -Oz)
+set(BAMBOO_WASM_COLD_GLUE ${BAMBOO_WASM_SOURCES})
+# a flight's conversion runs on every edit, over every sample: kept at -O3
+list(REMOVE_ITEM BAMBOO_WASM_COLD_GLUE ${CMAKE_CURRENT_SOURCE_DIR}/flight_value.cpp)
+set_source_files_properties(${BAMBOO_WASM_COLD_GLUE} PROPERTIES COMPILE_OPTIONS -Oz)
 
 set(BAMBOO_WASM_NODE_SHIM ${CMAKE_CURRENT_SOURCE_DIR}/node-shim.js)
 target_link_options(bamboo_wasm PRIVATE
