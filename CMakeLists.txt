@@ -57,6 +57,9 @@ endif()
 
 if(EMSCRIPTEN)
   add_subdirectory(wasm-bindings)
+  if(BAMBOO_BENCH)
+    add_subdirectory(tests/bench)  # flight_bench only, built on request
+  endif()
 else()
   file(GLOB BAMBOO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/cli/*.cpp)
   add_executable(bamboo ${BAMBOO_CLI_SOURCES})

@@ -4,6 +4,10 @@
 # nothing changed only checks. NLopt for wasm is built once into build/nlopt-wasm/prefix.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+case "${1:-}" in
+  "" | --bench) ;;
+  *) echo "usage: scripts/build-wasm.sh [--bench]" >&2; exit 2 ;;
+esac
 
 scripts/setup.sh wasm
 scripts/build-nlopt-wasm.sh
@@ -14,6 +18,10 @@ if [ ! -f build/wasm/CMakeCache.txt ]; then
   emcmake cmake --preset wasm >/dev/null
 fi
 cmake --build build/wasm --target bamboo_wasm -j "$(nproc)"
+if [ "${1:-}" = "--bench" ]; then
+  cmake -DBAMBOO_BENCH=ON build/wasm >/dev/null  # a build folder made before the preset had it
+  cmake --build build/wasm --target flight_bench -j "$(nproc)"
+fi
 
 # copy only what changed, so the dev server and `npm start` see stable timestamps
 mkdir -p web/wasm

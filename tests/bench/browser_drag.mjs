@@ -9,12 +9,14 @@
 //    the four-blade also with one move dispatched in the page each frame, as a finger's
 //    moves arrive (the CDP moves are slower than that at 4x),
 //  - the wasm file size and heap after opening every example,
-//  - wasm simulate in the page against the native build in the same run: the same design
-//    file, the same 4-second flight as tests/bench/wasm_vs_native.mjs (flight_bench's), both
-//    pinned to core 0 (the machine's cores differ in speed), rounds alternating; each page
-//    round warms up until V8 has tiered the module up, then takes the median of its repeats.
-//    It times the app's call, bamboo.simulate(design object): the design's JSON text, the
-//    parse and the flight model are part of every call, as on every edit.
+//  - wasm in the page against the native build in the same run, the same 4-second flight of the
+//    same design file as tests/bench/wasm_vs_native.mjs, every side pinned to core 0 (the
+//    machine's cores differ in speed), rounds alternating: flight_bench built to wasm (the
+//    same flights timed by the same code: the flight alone; scripts/build-wasm.sh --bench)
+//    and the app's call, bamboo.simulate(design object), whose design JSON text, parse, flight
+//    model and sample arrays are part of every call, as on every edit; each page round of
+//    the app's call warms up until V8 has tiered the module up, then takes the median of its
+//    repeats.
 // Prints a table of medians (and the worst drag update). Run: node tests/bench/browser_drag.mjs
 // [--wasm DIR] [--no-native] (BAMBOO_FLIGHT_BENCH=path picks the native flight_bench); with
 // --wasm the page loads bamboo_wasm.{mjs,wasm} from DIR (another build) instead of web/wasm;
@@ -25,7 +27,15 @@ import os from 'node:os';
 import path from 'node:path';
 import { openApp, root, startHarness, swingWing } from '../e2e/harness.mjs';
 import { bigDesign } from './big-design.mjs';
-import { DESIGN, FLIGHT, median, runNativeRound } from './wasm_vs_native.mjs';
+import {
+  DESIGN,
+  FLIGHT,
+  fourSecondRow,
+  haveWasmBench,
+  median,
+  runNativeRound,
+  WASM_BENCH_DIR,
+} from './wasm_vs_native.mjs';
 
 const kLoads = 5;
 const kMoves = 100;
@@ -85,6 +95,18 @@ async function pageSimulateRound(page, flight) {
     { flight, warmup: kSimWarmup, repeats: kSimRepeats },
   );
 }
+// one page round of flight_bench's wasm build (served from WASM_BENCH_DIR under /bench/): its
+// four-blade row of the 4-second table
+async function pageFlightBenchRound(page) {
+  const text = await page.evaluate(async () => {
+    const { default: createFlightBench } = await import('/bench/flight_bench.mjs');
+    let out = '';
+    await createFlightBench({ arguments: ['4s'], print: (line) => (out += `${line}\n`) });
+    return out;
+  });
+  return fourSecondRow(text);
+}
+
 // swings wing 0 about the stick, each CDP pointermove waiting for the frame it triggers (or, paced,
 // one move per frame); then per move the main thread's ms and the coarse flight's latency
 async function dragRun(page, moves, { paced = false } = {}) {
@@ -145,6 +167,13 @@ const withNative = !process.argv.includes('--no-native');
 const wasmDir = wasmAt > 0 ? path.resolve(process.argv[wasmAt + 1]) : path.join(root, 'web/wasm');
 async function newContext(harness) {
   const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 } });
+  await context.route(/\/bench\/flight_bench\.(mjs|wasm)$/, (route) => {
+    const file = route.request().url().endsWith('.wasm') ? 'flight_bench.wasm' : 'flight_bench.mjs';
+    route.fulfill({
+      path: path.join(WASM_BENCH_DIR, file),
+      contentType: file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript',
+    });
+  });
   if (wasmAt > 0) {
     await context.route(/\/wasm\/bamboo_wasm\.(mjs|wasm)$/, (route) => {
       const file = route.request().url().endsWith('.wasm') ? 'bamboo_wasm.wasm' : 'bamboo_wasm.mjs';
@@ -178,19 +207,37 @@ try {
   // wasm simulate in the page against native, same design file and flight, alternating
   const pinnedCount = pinChildren('0');
   const nativeSim = [];
+  const benchSim = [];
   const pageSim = [];
+  const withBench = haveWasmBench();
   for (let r = 0; r < kSimRounds; r++) {
     pinChildren('0');
     const sides = [async () => pageSim.push(await pageSimulateRound(page, FLIGHT))];
+    if (withBench) sides.unshift(async () => benchSim.push(await pageFlightBenchRound(page)));
     if (withNative) sides.unshift(async () => nativeSim.push(await runNativeRound()));
     if (r % 2) sides.reverse();
     for (const side of sides) await side();
   }
   // the page's design is the example file as opened; the same step count shows the same
   // flight, and another count means the native build is of other sources: no ratio then
-  const sameFlight = withNative && pageSim[0].steps === nativeSim[0].steps;
+  const sameFlight = (sim) => withNative && sim.length > 0 && sim[0].steps === nativeSim[0].steps;
   const simNative = median(nativeSim.map((x) => x.ms));
+  const simBench = withBench ? median(benchSim.map((x) => x.ms)) : NaN;
   const simPage = median(pageSim.map((x) => x.ms));
+  const ratioRow = (label, sim, ms, target) => [
+    label,
+    sameFlight(sim) ? `${fmt(ms / simNative)}x` : 'n/a',
+    !withNative
+      ? ''
+      : !sameFlight(sim)
+        ? sim.length
+          ? 'not the same flight: the native build is of other sources'
+          : 'left out (no wasm flight_bench: scripts/build-wasm.sh --bench)'
+        : pinnedCount
+          ? 'both pinned to core 0'
+          : 'not pinned (no taskset)',
+    target,
+  ];
 
   pinChildren(`0-${os.availableParallelism() - 1}`); // the drag below runs as the app would
   const cdp = await page.context().newCDPSession(page);
@@ -308,12 +355,6 @@ try {
   ]);
   rows.push(
     [
-      `simulate ${DESIGN} 4 s, wasm in page`,
-      `${fmt(simPage)} ms`,
-      `median of ${kSimRounds} rounds (each median of ${kSimRepeats} after ${kSimWarmup}), ${pageSim[0].steps} steps`,
-      '',
-    ],
-    [
       `simulate ${DESIGN} 4 s, native`,
       `${fmt(simNative)} ms`,
       withNative
@@ -322,17 +363,21 @@ try {
       '',
     ],
     [
-      '  wasm / native',
-      sameFlight ? `${fmt(simPage / simNative)}x` : 'n/a',
-      !withNative
-        ? ''
-        : !sameFlight
-          ? 'not the same flight: the native build is of other sources'
-          : pinnedCount
-            ? 'both pinned to core 0'
-            : 'not pinned (no taskset)',
-      '< 1.5x',
+      `simulate ${DESIGN} 4 s, wasm flight_bench in page`,
+      `${fmt(simBench)} ms`,
+      withBench
+        ? `median of ${kSimRounds} rounds of flight_bench's own median, ${benchSim[0].steps} steps`
+        : 'left out (scripts/build-wasm.sh --bench)',
+      '',
     ],
+    ratioRow('  the flight alone, wasm / native', benchSim, simBench, '< 1.2x'),
+    [
+      `simulate ${DESIGN} 4 s, the app's call in page`,
+      `${fmt(simPage)} ms`,
+      `median of ${kSimRounds} rounds (each median of ${kSimRepeats} after ${kSimWarmup}), ${pageSim[0].steps} steps`,
+      '',
+    ],
+    ratioRow("  the app's call, wasm / native", pageSim, simPage, '< 1.5x'),
     [
       'wasm file',
       `${fmt(wasmBytes / 1024, 0)} KB`,

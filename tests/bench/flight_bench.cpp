@@ -1,6 +1,9 @@
 // Flight simulation speed: ms per simulated 4-second flight (median), with the element and
 // step counts, how the cost grows with the element count, and the time-step convergence of
 // the peak height. Prints tables; never fails on a timing. Run pinned: taskset -c 0.
+// Usage: flight_bench [default] [4s] [elements] [convergence]: the tables named, or all.
+// The same source is built to wasm (tests/bench/CMakeLists.txt), so that Node and Chromium
+// time the same flights with the same code (tests/bench/wasm_vs_native.mjs, browser_drag.mjs).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,7 +19,13 @@ namespace {
 
 using namespace bamboo;
 
+#ifdef __EMSCRIPTEN__
+// V8 runs a hot wasm function in its baseline tier until the optimising one, compiled in the
+// background, replaces it: 5 warm-ups left the median 10-15 % slow
+constexpr int kWarmup = 60;
+#else
 constexpr int kWarmup = 5;
+#endif
 constexpr int kRepeats = 31;
 
 double median(std::vector<double> v) {
@@ -30,19 +39,31 @@ struct Timing {
   Flight flight;
 };
 
+// process CPU time in ms, robust when other work shares the core; a page has no such clock
+// (std::clock counts whole ms there), so the wasm build reads the wall clock
+double cpu_clock_ms() {
+#ifdef __EMSCRIPTEN__
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+#else
+  return 1000.0 * double(std::clock()) / CLOCKS_PER_SEC;
+#endif
+}
+
 Timing time_flights(const FlightModel& model, const CoefficientTable& table,
                     const SimulationSettings& s) {
   std::vector<double> wall, cpu;
   Timing t;
   for (int k = 0; k < kWarmup + kRepeats; ++k) {
-    const std::clock_t c0 = std::clock();
+    const double c0 = cpu_clock_ms();
     const auto start = std::chrono::steady_clock::now();
     t.flight = simulate(model, table, paper_launch(), s);
     const auto stop = std::chrono::steady_clock::now();
-    const std::clock_t c1 = std::clock();
+    const double c1 = cpu_clock_ms();
     if (k < kWarmup) continue;
     wall.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
-    cpu.push_back(1000.0 * double(c1 - c0) / CLOCKS_PER_SEC);
+    cpu.push_back(c1 - c0);
   }
   t.wall_ms = median(wall);
   t.cpu_ms = median(cpu);
@@ -69,15 +90,17 @@ SimulationSettings four_seconds() {
   return s;
 }
 
-}  // namespace
+#ifdef __EMSCRIPTEN__
+constexpr const char* kBuild = "wasm";
+#else
+constexpr const char* kBuild = "native";
+#endif
 
-int main() {
-  const CoefficientTable table(default_aero_model());
-
-  // the same flights with the rotor's wake (the default) and without (the paper's still air)
+// the same flights with the rotor's wake (the default) and without (the paper's still air)
+void default_flights(const CoefficientTable& table) {
   SimulationSettings still_air;
   still_air.inflow = false;
-  std::printf("## Default flight (to the ground), native, median of %d\n\n", kRepeats);
+  std::printf("## Default flight (to the ground), %s, median of %d\n\n", kBuild, kRepeats);
   std::printf(
       "| design | wake | elements | simulated s | model valid s | steps (rejected) | wall ms | cpu "
       "ms | cpu ms per 4 s at this rate | M element evaluations per cpu s "
@@ -94,10 +117,12 @@ int main() {
                   element_evaluations_per_us(model, t));
     }
   }
+}
 
-  // past the spin decay the copter tumbles and falls through the ground: the hardest stretch
-  // for the step control, and outside the model (paper 8), so an upper bound on the cost
-  std::printf("\n## 4 seconds of simulated flight (no ground stop), native\n\n");
+// past the spin decay the copter tumbles and falls through the ground: the hardest stretch
+// for the step control, and outside the model (paper 8), so an upper bound on the cost
+void four_second_flights(const CoefficientTable& table) {
+  std::printf("## 4 seconds of simulated flight (no ground stop), %s\n\n", kBuild);
   std::printf(
       "| design | wake | elements | steps (rejected) | wall ms | cpu ms "
       "|\n|---|---|---|---|---|---|\n");
@@ -112,10 +137,13 @@ int main() {
                   t.cpu_ms);
     }
   }
+}
 
+void element_counts(const CoefficientTable& table) {
   std::printf(
-      "\n## Element count, four-blade, default flight\n\n| per wing | elements | wall ms | cpu ms "
-      "|\n|---|---|---|---|\n");
+      "## Element count, four-blade, default flight, %s\n\n| per wing | elements | wall ms | cpu "
+      "ms |\n|---|---|---|---|\n",
+      kBuild);
   const Design four = load("four-blade");
   for (int n : {5, 10, 20, 40}) {
     const FlightModel model = make_flight_model(four, n);
@@ -123,8 +151,10 @@ int main() {
     std::printf("| %d | %zu | %.3f | %.3f |\n", n, model.elements.area_m2.size(), t.wall_ms,
                 t.cpu_ms);
   }
+}
 
-  std::printf("\n## Step convergence of the peak height (max step / 2^k, tolerance / 16^k)\n\n");
+void step_convergence(const CoefficientTable& table) {
+  std::printf("## Step convergence of the peak height (max step / 2^k, tolerance / 16^k)\n\n");
   std::printf("| design | k | max height m | change from k = 3, mm |\n|---|---|---|---|\n");
   for (const char* name : {"classic-two-blade", "four-blade", "intermediate-axis"}) {
     const FlightModel model = make_flight_model(load(name));
@@ -138,6 +168,38 @@ int main() {
     for (int k = 0; k <= 3; ++k) {
       std::printf("| %s | %d | %.6f | %.3f |\n", name, k, peaks[k], 1000.0 * (peaks[k] - peaks[3]));
     }
+  }
+}
+
+struct Table {
+  const char* name;
+  void (*print)(const CoefficientTable&);
+};
+constexpr Table kTables[] = {{"default", default_flights},
+                             {"4s", four_second_flights},
+                             {"elements", element_counts},
+                             {"convergence", step_convergence}};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<const Table*> chosen;
+  for (int i = 1; i < argc; ++i) {
+    const auto t = std::find_if(std::begin(kTables), std::end(kTables),
+                                [&](const Table& x) { return std::string(argv[i]) == x.name; });
+    if (t == std::end(kTables)) {
+      std::fprintf(stderr, "flight_bench: no table '%s' (default, 4s, elements, convergence)\n",
+                   argv[i]);
+      return 2;
+    }
+    chosen.push_back(t);
+  }
+  if (chosen.empty())
+    for (const Table& t : kTables) chosen.push_back(&t);
+  const CoefficientTable table(default_aero_model());
+  for (const Table* t : chosen) {
+    if (t != chosen.front()) std::printf("\n");
+    t->print(table);
   }
   return 0;
 }

@@ -1,18 +1,20 @@
-// Speed of the wasm module under Node against the native build, in the same run:
-// median ms per 4-second flight of data/designs/four-blade.bamboo.json, and the wasm size.
-// Both sides run pinned to one core (taskset -c 0: the machine's cores differ in speed) and
-// alternate round by round; each round warms up, then takes the median of its repeats.
-//   native: build/native/tests/bench/flight_bench (its 4-second table; the rest is skipped)
-//   wasm:   bamboo.simulate() from web/lib/bamboo.mjs, the call the app makes on every edit.
-//           It does more than the native side: it also parses the design and builds the
-//           flight model (0.22 ms in wasm, 0.06 natively) and returns the samples as typed
-//           arrays; the flight alone ran at 1.23x native in December 2026 (docs/model.md,
-//           "What a flight costs")
+// Speed of wasm under Node against the native build, in the same run: median ms per 4-second
+// flight of data/designs/four-blade.bamboo.json, and the wasm sizes. Every side runs pinned to
+// one core (taskset -c 0: the machine's cores differ in speed) and they alternate round by round.
+//   native:       build/native/tests/bench/flight_bench 4s (its 4-second table)
+//   flight_bench: the same program built to wasm (build/wasm/tests/bench/flight_bench.mjs,
+//                 scripts/build-wasm.sh --bench): the same flights timed by the same code,
+//                 the flight alone
+//   app's call:   bamboo.simulate() from web/lib/bamboo.mjs, the call the app makes on every
+//                 edit: it also parses the design, builds the flight model and returns every
+//                 sample as typed arrays (docs/model.md, "What a flight costs"); each round
+//                 warms up, then takes the median of its repeats
 // Usage: node tests/bench/wasm_vs_native.mjs [--rounds 3] [--wasm DIR]... Prints a table;
-// never fails on a timing. Needs scripts/build-native.sh and scripts/build-wasm.sh to have
-// run. Each --wasm DIR (a folder holding bamboo_wasm.mjs and .wasm, e.g. another build's
-// wasm-bindings/) adds a wasm side to the same alternating rounds, to compare builds.
-import { spawn, spawnSync } from 'node:child_process';
+// never fails on a timing. Needs scripts/build-native.sh and scripts/build-wasm.sh --bench to
+// have run (without the wasm flight_bench its side is left out). Each --wasm DIR (a folder
+// holding bamboo_wasm.mjs and .wasm, e.g. another build's wasm-bindings/) adds an app's-call
+// side to the same alternating rounds, to compare builds.
+import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -21,6 +23,8 @@ import { gzipSync } from 'node:zlib';
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 export const DESIGN = 'four-blade';
 const NATIVE_BENCH = process.env.BAMBOO_FLIGHT_BENCH ?? `${ROOT}build/native/tests/bench/flight_bench`;
+export const WASM_BENCH_DIR = `${ROOT}build/wasm/tests/bench`;
+export const haveWasmBench = () => existsSync(`${WASM_BENCH_DIR}/flight_bench.wasm`);
 const WASM_DIR = `${ROOT}web/wasm`;
 // V8 compiles a hot wasm function with its optimising tier in the background; until then it
 // runs the baseline code (the 31 flights after 5 warm-ups measured 20-40 % slower than later
@@ -60,40 +64,52 @@ export function pinned(command, args) {
   return haveTaskset ? ['taskset', ['-c', '0', command, ...args]] : [command, args];
 }
 
-function runWasmRound(dir) {
-  const [cmd, args] = pinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-side', dir]);
-  const out = spawnSync(cmd, args, { encoding: 'utf8' });
-  if (out.status !== 0) throw new Error(`wasm side failed: ${out.stderr}`);
-  return JSON.parse(out.stdout.trim().split('\n').pop());
+// the four-blade row with the wake on, as the app flies it, from flight_bench's 4-second table:
+// | design | wake | elements | steps (rejected) | wall ms | cpu ms |
+export function fourSecondRow(text) {
+  const table = text.split('## 4 seconds')[1] ?? '';
+  const m = table.match(
+    new RegExp(`^\\| ${DESIGN} \\| on \\| (\\d+) \\| (\\d+ \\(\\d+\\)) \\| ([\\d.]+) \\| [\\d.]+ \\|$`, 'm'),
+  );
+  if (!m) throw new Error(`no ${DESIGN} row in:\n${text}`);
+  return { elements: Number(m[1]), steps: m[2], ms: Number(m[3]) };
 }
 
-// flight_bench prints its 4-second table early; stop it once the design's row is out
+function runPinned(command, args) {
+  const [cmd, pinnedArgs] = pinned(command, args);
+  const out = spawnSync(cmd, pinnedArgs, { encoding: 'utf8' });
+  if (out.status !== 0) throw new Error(`${command} ${args.join(' ')} failed: ${out.stderr}`);
+  return out.stdout;
+}
+
+// one app's-call round, in a pinned child: its last line is {ms, elements, steps}
+function runWasmRound(dir) {
+  const out = runPinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-side', dir]);
+  return JSON.parse(out.trim().split('\n').pop());
+}
+
 export function runNativeRound() {
-  const [cmd, args] = pinned(NATIVE_BENCH, []);
-  return new Promise((resolve, reject) => {
-    const child = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'inherit'] });
-    let text = '';
-    let row = null;
-    child.stdout.setEncoding('utf8');
-    child.stdout.on('data', (chunk) => {
-      text += chunk;
-      // | design | wake | elements | steps (rejected) | wall ms | cpu ms |, after the 4-second
-      // heading: the row with the wake on, as the wasm side flies it
-      const table = text.split('## 4 seconds')[1] ?? '';
-      const m = table.match(
-        new RegExp(
-          `^\\| ${DESIGN} \\| on \\| (\\d+) \\| (\\d+ \\(\\d+\\)) \\| ([\\d.]+) \\| [\\d.]+ \\|$`,
-          'm',
-        ),
-      );
-      if (m && !row) {
-        row = { elements: Number(m[1]), steps: m[2], ms: Number(m[3]) };
-        child.kill();
-      }
-    });
-    child.on('error', reject);
-    child.on('close', () => (row ? resolve(row) : reject(new Error(`no ${DESIGN} row in:\n${text}`))));
+  return fourSecondRow(runPinned(NATIVE_BENCH, ['4s']));
+}
+
+// flight_bench's wasm build under Node, in a pinned child
+function runWasmBenchRound() {
+  return fourSecondRow(runPinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-bench-side']));
+}
+
+async function wasmBenchSide() {
+  const { default: createFlightBench } = await import(`file://${WASM_BENCH_DIR}/flight_bench.mjs`);
+  await createFlightBench({
+    arguments: ['4s'],
+    wasmBinary: readFileSync(`${WASM_BENCH_DIR}/flight_bench.wasm`),
+    print: (line) => process.stdout.write(`${line}\n`),
+    printErr: (line) => process.stderr.write(`${line}\n`),
   });
+}
+
+function gzippedKiB(file) {
+  const bytes = readFileSync(file);
+  return `${(bytes.length / 1024).toFixed(0)} (${(gzipSync(bytes, { level: 9 }).length / 1024).toFixed(0)})`;
 }
 
 async function main() {
@@ -106,55 +122,59 @@ async function main() {
     if (!existsSync(`${dir}/bamboo_wasm.wasm`))
       throw new Error(`${dir}/bamboo_wasm.wasm is missing: run scripts/build-wasm.sh`);
   }
-  const native = [];
-  const wasm = dirs.map(() => []);
+  if (!haveWasmBench())
+    process.stderr.write('no wasm flight_bench (scripts/build-wasm.sh --bench): left out\n');
+  // each side: its name in the table, one round, and its wasm file
+  const sides = [
+    { name: 'native flight_bench', round: runNativeRound },
+    ...(haveWasmBench()
+      ? [{ name: 'wasm flight_bench', round: runWasmBenchRound, file: `${WASM_BENCH_DIR}/flight_bench.wasm` }]
+      : []),
+    ...dirs.map((dir) => ({
+      name: dirs.length > 1 ? `app's call, ${path.relative(ROOT, dir) || dir}` : "app's call",
+      round: () => runWasmRound(dir),
+      file: `${dir}/bamboo_wasm.wasm`,
+    })),
+  ].map((side) => ({ ...side, rows: [] }));
   for (let r = 0; r < rounds; ++r) {
-    // alternate which side goes first, so drift in the core's speed hits all alike
-    const sides = [
-      async () => native.push(await runNativeRound()),
-      ...dirs.map((dir, k) => async () => wasm[k].push(runWasmRound(dir))),
-    ];
-    if (r % 2) sides.reverse();
-    for (const side of sides) await side();
+    // alternate the order, so drift in the core's speed hits every side alike
+    const order = r % 2 ? [...sides].reverse() : sides;
+    for (const side of order) side.rows.push(side.round());
     process.stderr.write(
-      `round ${r + 1}/${rounds}: native ${native.at(-1).ms.toFixed(2)} ms, wasm ${wasm
-        .map((w) => w.at(-1).ms.toFixed(2))
-        .join(' / ')} ms\n`,
+      `round ${r + 1}/${rounds}: ${sides.map((x) => `${x.name} ${x.rows.at(-1).ms.toFixed(2)}`).join(', ')} ms\n`,
     );
   }
-  const nativeMs = median(native.map((x) => x.ms));
-  const { elements, steps } = native[0];
+  const nativeMs = median(sides[0].rows.map((x) => x.ms));
 
   console.log(`## wasm (Node ${process.versions.node}) vs native, ${DESIGN}, 4 seconds of simulated flight`);
   console.log(
-    `median of ${rounds} alternating rounds, wasm rounds each the median of ${REPEATS} flights after ${WARMUP} warm-ups (native: flight_bench's own); ${
-      spawnSync('taskset', ['-c', '0', 'true']).status === 0 ? 'pinned to core 0' : 'not pinned (no taskset)'
-    }\n`,
+    `median of ${rounds} alternating rounds; flight_bench: its own medians (${REPEATS} flights after its warm-up); ` +
+      `app's call: the median of ${REPEATS} calls after ${WARMUP} warm-ups; ${
+        spawnSync('taskset', ['-c', '0', 'true']).status === 0
+          ? 'pinned to core 0'
+          : 'not pinned (no taskset)'
+      }\n`,
   );
-  console.log(
-    '| side | design | elements | steps (rejected) | ms per flight | / native | wasm KiB (gzipped) |',
-  );
-  console.log('|---|---|---|---|---|---|---|');
-  console.log(`| native | ${DESIGN} | ${elements} | ${steps} | ${nativeMs.toFixed(3)} | 1.00x | |`);
-  dirs.forEach((dir, k) => {
-    const ms = median(wasm[k].map((x) => x.ms));
-    const bytes = readFileSync(`${dir}/bamboo_wasm.wasm`);
-    const name = dirs.length > 1 ? `wasm ${path.relative(ROOT, dir) || dir}` : 'wasm';
+  console.log('| side | elements | steps (rejected) | ms per flight | / native | wasm KiB (gzipped) |');
+  console.log('|---|---|---|---|---|---|');
+  for (const side of sides) {
+    const ms = median(side.rows.map((x) => x.ms));
+    const { elements, steps } = side.rows[0];
+    const ratio =
+      steps === sides[0].rows[0].steps ? `${(ms / nativeMs).toFixed(2)}x` : 'n/a (another flight)';
     console.log(
-      `| ${name} | ${DESIGN} | ${wasm[k][0].elements} | ${wasm[k][0].steps} | ${ms.toFixed(3)} | ${(
-        ms / nativeMs
-      ).toFixed(
-        2,
-      )}x | ${(bytes.length / 1024).toFixed(0)} (${(gzipSync(bytes, { level: 9 }).length / 1024).toFixed(0)}) |`,
+      `| ${side.name} | ${elements} | ${steps} | ${ms.toFixed(3)} | ${ratio} | ${side.file ? gzippedKiB(side.file) : ''} |`,
     );
-  });
+  }
 }
 
-// tests/bench/browser_drag.mjs imports the native side
+// tests/bench/browser_drag.mjs imports the native side and the row parser
 if (process.argv[1] !== fileURLToPath(import.meta.url)) {
   // imported: nothing to run
 } else if (process.argv.includes('--wasm-side')) {
   await wasmSide(process.argv[process.argv.indexOf('--wasm-side') + 1]);
+} else if (process.argv.includes('--wasm-bench-side')) {
+  await wasmBenchSide();
 } else {
   await main();
 }
