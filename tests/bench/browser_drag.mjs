@@ -12,8 +12,8 @@
 //  - wasm in the page against the native build in the same run, the same 4-second flight of the
 //    same design file as tests/bench/wasm_vs_native.mjs, every side pinned to core 0 (the
 //    machine's cores differ in speed), rounds alternating: flight_bench built to wasm (the
-//    same flights timed by the same code: the flight alone; scripts/build-wasm.sh --bench)
-//    and the app's call, bamboo.simulate(design object), whose design JSON text, parse, flight
+//    same flights timed by the same code: the flight alone, with the wake and in the paper's
+//    still air; scripts/build-wasm.sh --bench) and the app's call, bamboo.simulate(design object), whose design JSON text, parse, flight
 //    model and sample arrays are part of every call, as on every edit; each page round of
 //    the app's call warms up until V8 has tiered the module up, then takes the median of its
 //    repeats.
@@ -30,7 +30,7 @@ import { bigDesign } from './big-design.mjs';
 import {
   DESIGN,
   FLIGHT,
-  fourSecondRow,
+  fourSecondRows,
   haveWasmBench,
   median,
   runNativeRound,
@@ -96,7 +96,7 @@ async function pageSimulateRound(page, flight) {
   );
 }
 // one page round of flight_bench's wasm build (served from WASM_BENCH_DIR under /bench/): its
-// four-blade row of the 4-second table
+// four-blade rows of the 4-second table, with the wake on and off
 async function pageFlightBenchRound(page) {
   const text = await page.evaluate(async () => {
     const { default: createFlightBench } = await import('/bench/flight_bench.mjs');
@@ -104,7 +104,7 @@ async function pageFlightBenchRound(page) {
     await createFlightBench({ arguments: ['4s'], print: (line) => (out += `${line}\n`) });
     return out;
   });
-  return fourSecondRow(text);
+  return fourSecondRows(text);
 }
 
 // swings wing 0 about the stick, each CDP pointermove waiting for the frame it triggers (or, paced,
@@ -212,7 +212,7 @@ try {
   const withBench = haveWasmBench();
   for (let r = 0; r < kSimRounds; r++) {
     pinChildren('0');
-    const sides = [async () => pageSim.push(await pageSimulateRound(page, FLIGHT))];
+    const sides = [async () => pageSim.push({ on: await pageSimulateRound(page, FLIGHT) })];
     if (withBench) sides.unshift(async () => benchSim.push(await pageFlightBenchRound(page)));
     if (withNative) sides.unshift(async () => nativeSim.push(await runNativeRound()));
     if (r % 2) sides.reverse();
@@ -220,16 +220,15 @@ try {
   }
   // the page's design is the example file as opened; the same step count shows the same
   // flight, and another count means the native build is of other sources: no ratio then
-  const sameFlight = (sim) => withNative && sim.length > 0 && sim[0].steps === nativeSim[0].steps;
-  const simNative = median(nativeSim.map((x) => x.ms));
-  const simBench = withBench ? median(benchSim.map((x) => x.ms)) : NaN;
-  const simPage = median(pageSim.map((x) => x.ms));
-  const ratioRow = (label, sim, ms, target) => [
+  const sameFlight = (sim, wake) =>
+    withNative && sim.length > 0 && sim[0][wake].steps === nativeSim[0][wake].steps;
+  const simMs = (sim, wake) => (sim.length ? median(sim.map((x) => x[wake].ms)) : NaN);
+  const ratioRow = (label, sim, wake, target) => [
     label,
-    sameFlight(sim) ? `${fmt(ms / simNative)}x` : 'n/a',
+    sameFlight(sim, wake) ? `${fmt(simMs(sim, wake) / simMs(nativeSim, wake))}x` : 'n/a',
     !withNative
       ? ''
-      : !sameFlight(sim)
+      : !sameFlight(sim, wake)
         ? sim.length
           ? 'not the same flight: the native build is of other sources'
           : 'left out (no wasm flight_bench: scripts/build-wasm.sh --bench)'
@@ -354,30 +353,35 @@ try {
     '',
   ]);
   rows.push(
+    ...['on', 'off'].flatMap((wake) => {
+      const air = wake === 'on' ? 'with the wake' : 'in still air (no wake)';
+      return [
+        [
+          `simulate ${DESIGN} 4 s ${air}, native`,
+          `${fmt(simMs(nativeSim, wake))} ms`,
+          withNative
+            ? `median of ${kSimRounds} flight_bench rounds, same run, ${nativeSim[0][wake].steps} steps`
+            : 'left out (--no-native)',
+          '',
+        ],
+        [
+          `simulate ${DESIGN} 4 s ${air}, wasm flight_bench in page`,
+          `${fmt(simMs(benchSim, wake))} ms`,
+          withBench
+            ? `median of ${kSimRounds} rounds of flight_bench's own median, ${benchSim[0][wake].steps} steps`
+            : 'left out (scripts/build-wasm.sh --bench)',
+          '',
+        ],
+        ratioRow('  the flight alone, wasm / native', benchSim, wake, '< 1.2x'),
+      ];
+    }),
     [
-      `simulate ${DESIGN} 4 s, native`,
-      `${fmt(simNative)} ms`,
-      withNative
-        ? `median of ${kSimRounds} flight_bench rounds, same run, ${nativeSim[0].steps} steps`
-        : 'left out (--no-native)',
+      `simulate ${DESIGN} 4 s with the wake, the app's call in page`,
+      `${fmt(simMs(pageSim, 'on'))} ms`,
+      `median of ${kSimRounds} rounds (each median of ${kSimRepeats} after ${kSimWarmup}), ${pageSim[0].on.steps} steps`,
       '',
     ],
-    [
-      `simulate ${DESIGN} 4 s, wasm flight_bench in page`,
-      `${fmt(simBench)} ms`,
-      withBench
-        ? `median of ${kSimRounds} rounds of flight_bench's own median, ${benchSim[0].steps} steps`
-        : 'left out (scripts/build-wasm.sh --bench)',
-      '',
-    ],
-    ratioRow('  the flight alone, wasm / native', benchSim, simBench, '< 1.2x'),
-    [
-      `simulate ${DESIGN} 4 s, the app's call in page`,
-      `${fmt(simPage)} ms`,
-      `median of ${kSimRounds} rounds (each median of ${kSimRepeats} after ${kSimWarmup}), ${pageSim[0].steps} steps`,
-      '',
-    ],
-    ratioRow("  the app's call, wasm / native", pageSim, simPage, '< 1.5x'),
+    ratioRow("  the app's call, wasm / native", pageSim, 'on', '< 1.5x'),
     [
       'wasm file',
       `${fmt(wasmBytes / 1024, 0)} KB`,

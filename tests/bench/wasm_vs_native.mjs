@@ -1,7 +1,8 @@
 // Speed of wasm under Node against the native build, in the same run: median ms per 4-second
 // flight of data/designs/four-blade.bamboo.json, and the wasm sizes. Every side runs pinned to
 // one core (taskset -c 0: the machine's cores differ in speed) and they alternate round by round.
-//   native:       build/native/tests/bench/flight_bench 4s (its 4-second table)
+//   native:       build/native/tests/bench/flight_bench 4s (its 4-second table: with the wake
+//                 and in the paper's still air)
 //   flight_bench: the same program built to wasm (build/wasm/tests/bench/flight_bench.mjs,
 //                 scripts/build-wasm.sh --bench): the same flights timed by the same code,
 //                 the flight alone
@@ -64,15 +65,22 @@ export function pinned(command, args) {
   return haveTaskset ? ['taskset', ['-c', '0', command, ...args]] : [command, args];
 }
 
-// the four-blade row with the wake on, as the app flies it, from flight_bench's 4-second table:
+// the four-blade rows of flight_bench's 4-second table, with the wake on (as the app flies it)
+// and off (the paper's still air), each {elements, steps, ms}:
 // | design | wake | elements | steps (rejected) | wall ms | cpu ms |
-export function fourSecondRow(text) {
+export function fourSecondRows(text) {
   const table = text.split('## 4 seconds')[1] ?? '';
-  const m = table.match(
-    new RegExp(`^\\| ${DESIGN} \\| on \\| (\\d+) \\| (\\d+ \\(\\d+\\)) \\| ([\\d.]+) \\| [\\d.]+ \\|$`, 'm'),
-  );
-  if (!m) throw new Error(`no ${DESIGN} row in:\n${text}`);
-  return { elements: Number(m[1]), steps: m[2], ms: Number(m[3]) };
+  const row = (wake) => {
+    const m = table.match(
+      new RegExp(
+        `^\\| ${DESIGN} \\| ${wake} \\| (\\d+) \\| (\\d+ \\(\\d+\\)) \\| ([\\d.]+) \\| [\\d.]+ \\|$`,
+        'm',
+      ),
+    );
+    if (!m) throw new Error(`no ${DESIGN} row with the wake ${wake} in:\n${text}`);
+    return { elements: Number(m[1]), steps: m[2], ms: Number(m[3]) };
+  };
+  return { on: row('on'), off: row('off') };
 }
 
 function runPinned(command, args) {
@@ -82,19 +90,19 @@ function runPinned(command, args) {
   return out.stdout;
 }
 
-// one app's-call round, in a pinned child: its last line is {ms, elements, steps}
+// one app's-call round, in a pinned child (its last line is {ms, elements, steps}): the wake on
 function runWasmRound(dir) {
   const out = runPinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-side', dir]);
-  return JSON.parse(out.trim().split('\n').pop());
+  return { on: JSON.parse(out.trim().split('\n').pop()) };
 }
 
 export function runNativeRound() {
-  return fourSecondRow(runPinned(NATIVE_BENCH, ['4s']));
+  return fourSecondRows(runPinned(NATIVE_BENCH, ['4s']));
 }
 
 // flight_bench's wasm build under Node, in a pinned child
 function runWasmBenchRound() {
-  return fourSecondRow(runPinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-bench-side']));
+  return fourSecondRows(runPinned(process.execPath, [fileURLToPath(import.meta.url), '--wasm-bench-side']));
 }
 
 async function wasmBenchSide() {
@@ -141,10 +149,10 @@ async function main() {
     const order = r % 2 ? [...sides].reverse() : sides;
     for (const side of order) side.rows.push(side.round());
     process.stderr.write(
-      `round ${r + 1}/${rounds}: ${sides.map((x) => `${x.name} ${x.rows.at(-1).ms.toFixed(2)}`).join(', ')} ms\n`,
+      `round ${r + 1}/${rounds}: ${sides.map((x) => `${x.name} ${x.rows.at(-1).on.ms.toFixed(2)}`).join(', ')} ms\n`,
     );
   }
-  const nativeMs = median(sides[0].rows.map((x) => x.ms));
+  const [native] = sides;
 
   console.log(`## wasm (Node ${process.versions.node}) vs native, ${DESIGN}, 4 seconds of simulated flight`);
   console.log(
@@ -155,16 +163,21 @@ async function main() {
           : 'not pinned (no taskset)'
       }\n`,
   );
-  console.log('| side | elements | steps (rejected) | ms per flight | / native | wasm KiB (gzipped) |');
-  console.log('|---|---|---|---|---|---|');
+  console.log(
+    '| side | wake | elements | steps (rejected) | ms per flight | / native | wasm KiB (gzipped) |',
+  );
+  console.log('|---|---|---|---|---|---|---|');
   for (const side of sides) {
-    const ms = median(side.rows.map((x) => x.ms));
-    const { elements, steps } = side.rows[0];
-    const ratio =
-      steps === sides[0].rows[0].steps ? `${(ms / nativeMs).toFixed(2)}x` : 'n/a (another flight)';
-    console.log(
-      `| ${side.name} | ${elements} | ${steps} | ${ms.toFixed(3)} | ${ratio} | ${side.file ? gzippedKiB(side.file) : ''} |`,
-    );
+    for (const wake of Object.keys(side.rows[0])) {
+      const ms = median(side.rows.map((x) => x[wake].ms));
+      const nativeMs = median(native.rows.map((x) => x[wake].ms));
+      const { elements, steps } = side.rows[0][wake];
+      const ratio =
+        steps === native.rows[0][wake].steps ? `${(ms / nativeMs).toFixed(2)}x` : 'n/a (another flight)';
+      console.log(
+        `| ${side.name} | ${wake} | ${elements} | ${steps} | ${ms.toFixed(3)} | ${ratio} | ${side.file ? gzippedKiB(side.file) : ''} |`,
+      );
+    }
   }
 }
 
