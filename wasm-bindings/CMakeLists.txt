@@ -45,8 +45,10 @@ file(GLOB BAMBOO_WASM_COLD_SOURCES CONFIGURE_DEPENDS
 set_source_files_properties(${BAMBOO_WASM_COLD_SOURCES} TARGET_DIRECTORY bamboo_core
   PROPERTIES COMPILE_OPTIONS -Oz)
 set(BAMBOO_WASM_COLD_GLUE ${BAMBOO_WASM_SOURCES})
-# a flight's conversion runs on every edit, over every sample: kept at -O3
-list(REMOVE_ITEM BAMBOO_WASM_COLD_GLUE ${CMAKE_CURRENT_SOURCE_DIR}/flight_value.cpp)
+# a flight's conversion runs on every edit, over every sample, and strtod on every number
+# read: kept at -O3
+list(REMOVE_ITEM BAMBOO_WASM_COLD_GLUE ${CMAKE_CURRENT_SOURCE_DIR}/flight_value.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fast_strtod.cpp)
 set_source_files_properties(${BAMBOO_WASM_COLD_GLUE} PROPERTIES COMPILE_OPTIONS -Oz)
 
 set(BAMBOO_WASM_NODE_SHIM ${CMAKE_CURRENT_SOURCE_DIR}/node-shim.js)
@@ -58,5 +60,7 @@ target_link_options(bamboo_wasm PRIVATE
   -sNODEJS_CATCH_EXIT=0 -sNODEJS_CATCH_REJECTION=0
   # no eval or new Function in the glue, so the app's Content-Security-Policy can forbid them
   -sDYNAMIC_EXECUTION=0
+  # every strtod call goes to fast_strtod.cpp, which passes what it does not convert to musl's
+  -Wl,--wrap=strtod
   "SHELL:--extern-pre-js ${BAMBOO_WASM_NODE_SHIM}")
 set_property(TARGET bamboo_wasm APPEND PROPERTY LINK_DEPENDS ${BAMBOO_WASM_NODE_SHIM})
