@@ -19,12 +19,23 @@ namespace {
 
 using namespace bamboo;
 
+// what differs between the two builds
 #ifdef __EMSCRIPTEN__
+constexpr const char* kBuild = "wasm";
 // V8 runs a hot wasm function in its baseline tier until the optimising one, compiled in the
 // background, replaces it: 5 warm-ups left the median 10-15 % slow
 constexpr int kWarmup = 60;
+// a page has no process CPU clock (std::clock counts whole ms there): the wall clock
+double cpu_clock_ms() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 #else
+constexpr const char* kBuild = "native";
 constexpr int kWarmup = 5;
+// process CPU time, robust when other work shares the core
+double cpu_clock_ms() { return 1000.0 * double(std::clock()) / CLOCKS_PER_SEC; }
 #endif
 constexpr int kRepeats = 31;
 
@@ -38,18 +49,6 @@ struct Timing {
   double cpu_ms = 0.0;   // median process CPU time: robust when other work shares the core
   Flight flight;
 };
-
-// process CPU time in ms, robust when other work shares the core; a page has no such clock
-// (std::clock counts whole ms there), so the wasm build reads the wall clock
-double cpu_clock_ms() {
-#ifdef __EMSCRIPTEN__
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-#else
-  return 1000.0 * double(std::clock()) / CLOCKS_PER_SEC;
-#endif
-}
 
 Timing time_flights(const FlightModel& model, const CoefficientTable& table,
                     const SimulationSettings& s) {
@@ -89,12 +88,6 @@ SimulationSettings four_seconds() {
   s.stop_at_ground = false;
   return s;
 }
-
-#ifdef __EMSCRIPTEN__
-constexpr const char* kBuild = "wasm";
-#else
-constexpr const char* kBuild = "native";
-#endif
 
 // the same flights with the rotor's wake (the default) and without (the paper's still air)
 void default_flights(const CoefficientTable& table) {
