@@ -60,7 +60,7 @@ async function wasmSide(dir) {
   process.stdout.write(JSON.stringify({ ms: median(ms), elements, steps }) + '\n');
 }
 
-export function pinned(command, args) {
+function pinned(command, args) {
   const haveTaskset = spawnSync('taskset', ['-c', '0', 'true']).status === 0;
   return haveTaskset ? ['taskset', ['-c', '0', command, ...args]] : [command, args];
 }
