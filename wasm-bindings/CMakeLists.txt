@@ -51,16 +51,22 @@ list(REMOVE_ITEM BAMBOO_WASM_COLD_GLUE ${CMAKE_CURRENT_SOURCE_DIR}/flight_value.
   ${CMAKE_CURRENT_SOURCE_DIR}/fast_strtod.cpp)
 set_source_files_properties(${BAMBOO_WASM_COLD_GLUE} PROPERTIES COMPILE_OPTIONS -Oz)
 
+# How a wasm program of this project links, the module here and tests/bench's flight_bench
+# alike (so the bench times the code the app runs): wasm-opt at -Os, the core's exceptions and
+# SIMD, an ES6 factory, a growing heap, and under Node the shim and no process-wide handlers
+# (a library must not install them in the host process).
 set(BAMBOO_WASM_NODE_SHIM ${CMAKE_CURRENT_SOURCE_DIR}/node-shim.js)
-target_link_options(bamboo_wasm PRIVATE
-  -Os --bind -fwasm-exceptions -msimd128
-  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createBambooModule
-  -sENVIRONMENT=web,worker,node -sALLOW_MEMORY_GROWTH=1 -sFILESYSTEM=0
-  # a library must not install process-wide handlers in the host Node process
+add_library(bamboo_wasm_link INTERFACE)
+target_link_options(bamboo_wasm_link INTERFACE
+  -Os -fwasm-exceptions -msimd128 -sMODULARIZE=1 -sEXPORT_ES6=1 -sALLOW_MEMORY_GROWTH=1
   -sNODEJS_CATCH_EXIT=0 -sNODEJS_CATCH_REJECTION=0
+  "SHELL:--extern-pre-js ${BAMBOO_WASM_NODE_SHIM}")
+set_property(TARGET bamboo_wasm_link APPEND PROPERTY INTERFACE_LINK_DEPENDS ${BAMBOO_WASM_NODE_SHIM})
+
+target_link_libraries(bamboo_wasm PRIVATE bamboo_wasm_link)
+target_link_options(bamboo_wasm PRIVATE
+  --bind -sEXPORT_NAME=createBambooModule -sENVIRONMENT=web,worker,node -sFILESYSTEM=0
   # no eval or new Function in the glue, so the app's Content-Security-Policy can forbid them
   -sDYNAMIC_EXECUTION=0
   # every strtod call goes to fast_strtod.cpp, which passes what it does not convert to musl's
-  -Wl,--wrap=strtod
-  "SHELL:--extern-pre-js ${BAMBOO_WASM_NODE_SHIM}")
-set_property(TARGET bamboo_wasm APPEND PROPERTY LINK_DEPENDS ${BAMBOO_WASM_NODE_SHIM})
+  -Wl,--wrap=strtod)

@@ -1,20 +1,16 @@
 # Each *_bench.cpp is one benchmark program; they print figures and never fail on a timing.
 if(EMSCRIPTEN)
   # flight_bench alone, as wasm: the same flights timed by the same code as the native build,
-  # for tests/bench/wasm_vs_native.mjs (Node) and browser_drag.mjs (Chromium). It links like
-  # the app's module (wasm-bindings/CMakeLists.txt: the core's flags, wasm-opt at -Os); the
-  # designs are embedded, as a page has no file system. Built on request only:
-  # scripts/build-wasm.sh --bench.
+  # for tests/bench/wasm_vs_native.mjs (Node) and browser_drag.mjs (Chromium). It links as the
+  # app's module does (bamboo_wasm_link, wasm-bindings/CMakeLists.txt); the designs are
+  # embedded, as a page has no file system. Built on request only: scripts/build-wasm.sh --bench.
   add_executable(flight_bench EXCLUDE_FROM_ALL flight_bench.cpp)
   set_target_properties(flight_bench PROPERTIES SUFFIX ".mjs")
-  target_link_libraries(flight_bench PRIVATE bamboo_core)
+  target_link_libraries(flight_bench PRIVATE bamboo_core bamboo_wasm_link)
   target_compile_definitions(flight_bench PRIVATE BAMBOO_DATA_DIR="/data")
   target_link_options(flight_bench PRIVATE
-    -Os -fwasm-exceptions -msimd128
-    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createFlightBench -sENVIRONMENT=web,node
-    -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1 -sNODEJS_CATCH_EXIT=0 -sNODEJS_CATCH_REJECTION=0
-    "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/data/designs@/data/designs"
-    "SHELL:--extern-pre-js ${PROJECT_SOURCE_DIR}/wasm-bindings/node-shim.js")
+    -sEXPORT_NAME=createFlightBench -sENVIRONMENT=web,node -sEXIT_RUNTIME=1
+    "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/data/designs@/data/designs")
   return()
 endif()
 

@@ -165,24 +165,21 @@ const fmt = (x, digits = 2) => (Number.isFinite(x) ? x.toFixed(digits) : 'n/a');
 const wasmAt = process.argv.indexOf('--wasm');
 const withNative = !process.argv.includes('--no-native');
 const wasmDir = wasmAt > 0 ? path.resolve(process.argv[wasmAt + 1]) : path.join(root, 'web/wasm');
-async function newContext(harness) {
-  const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 } });
-  await context.route(/\/bench\/flight_bench\.(mjs|wasm)$/, (route) => {
-    const file = route.request().url().endsWith('.wasm') ? 'flight_bench.wasm' : 'flight_bench.mjs';
+// serves urlDir/name.mjs and urlDir/name.wasm of every page in `context` from the folder dir
+async function serveModule(context, urlDir, name, dir) {
+  await context.route(new RegExp(`/${urlDir}/${name}\\.(mjs|wasm)$`), (route) => {
+    const file = `${name}.${route.request().url().endsWith('.wasm') ? 'wasm' : 'mjs'}`;
     route.fulfill({
-      path: path.join(WASM_BENCH_DIR, file),
+      path: path.join(dir, file),
       contentType: file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript',
     });
   });
-  if (wasmAt > 0) {
-    await context.route(/\/wasm\/bamboo_wasm\.(mjs|wasm)$/, (route) => {
-      const file = route.request().url().endsWith('.wasm') ? 'bamboo_wasm.wasm' : 'bamboo_wasm.mjs';
-      route.fulfill({
-        path: path.join(wasmDir, file),
-        contentType: file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript',
-      });
-    });
-  }
+}
+
+async function newContext(harness) {
+  const context = await harness.browser.newContext({ viewport: { width: 1366, height: 768 } });
+  await serveModule(context, 'bench', 'flight_bench', WASM_BENCH_DIR);
+  if (wasmAt > 0) await serveModule(context, 'wasm', 'bamboo_wasm', wasmDir);
   return context;
 }
 
